@@ -1,0 +1,37 @@
+#ifndef fracas_base_parameters_h
+#define fracas_base_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <fracas/base/command_line.h>
+
+#include <string>
+
+namespace fracas
+{
+  /**
+   * Reads the parameter file, then applies the --set overrides and --output,
+   * with the same validation. Any error becomes an InputError whose message
+   * names the parameter and what it allows.
+   */
+  void
+  read_parameters(dealii::ParameterHandler &prm,
+                  const CommandLine        &command_line);
+
+  /// Sets "Section/Sub/key" to value, entering and leaving the subsections.
+  void
+  set_parameter(dealii::ParameterHandler &prm,
+                const std::string        &path,
+                const std::string        &value);
+
+  /// The "Additional information" of a deal.II exception, without stack trace.
+  std::string
+  describe(const dealii::ExceptionBase &exception);
+
+  /// Reads a double and checks it against a bound that depends on other
+  /// entries.
+  void
+  require(bool condition, const std::string &message);
+} // namespace fracas
+
+#endif

@@ -1,0 +1,122 @@
+#ifndef fracas_core_offline_data_h
+#define fracas_core_offline_data_h
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace fracas::core
+{
+  /// Each triangle owns its three nodes: discontinuous P1, 2 components.
+  constexpr unsigned int nodes_per_cell = 3;
+  constexpr unsigned int dofs_per_cell  = 6;
+
+  /**
+   * Per-cell geometry, computed once (structure of arrays). Cells
+   * [0, n_owned) are this rank's, [n_owned, n_owned + n_ghost) the face
+   * neighbours owned by other ranks, ordered by (owner rank, global index).
+   * Node i of a cell is deal.II's vertex i; nodal arrays are node-major,
+   * (x0, y0, x1, y1, x2, y2).
+   */
+  struct Cells
+  {
+    unsigned int               n_owned = 0;
+    unsigned int               n_ghost = 0;
+    std::vector<std::uint64_t> global_index;
+    std::vector<double>        area; ///< [m^2]
+    std::vector<double>
+      gradient; ///< 6 per cell: dN_i/dx (i=0..2), then dN_i/dy [1/m]
+    std::vector<double> coordinates; ///< 6 per cell, node-major [m]
+    std::vector<double> size;        ///< shortest altitude [m]
+
+    unsigned int
+    n_total() const
+    {
+      return n_owned + n_ghost;
+    }
+  };
+
+  /// What an interface is; interfaces of one kind are contiguous (see
+  /// Interfaces::begin).
+  enum class InterfaceKind : std::uint8_t
+  {
+    fault          = 0, ///< the main fault
+    energy_surface = 1, ///< an edge of S_0 (an intact interface that the energy
+                        ///< budget watches)
+    plain   = 2,        ///< every other interior edge
+    n_kinds = 3
+  };
+
+  /**
+   * Interior edges with at least one cell on this rank, sorted by kind.
+   * Minus is the cell of lower global index, so both ranks that see a
+   * partition-boundary edge orient it alike and compute it alike. End a, end b
+   * are the edge's two vertices; nodes[4 i + k] are the local nodes of
+   * (a, b) in minus (k = 0, 1) and in plus (k = 2, 3).
+   */
+  struct Interfaces
+  {
+    std::vector<std::uint32_t> cell_minus, cell_plus;
+    std::vector<std::uint8_t>  nodes; ///< 4 per interface
+    std::vector<double> normal; ///< 2 per interface, unit, from minus to plus
+    std::vector<double> length; ///< [m]
+    std::vector<double> size;   ///< smaller of the two cells' sizes [m]
+    std::vector<std::uint8_t>
+      owned; ///< bit 0: minus is owned here, bit 1: plus is owned here
+    /// Interfaces of kind k are [begin[k], begin[k+1]).
+    std::array<std::uint32_t, static_cast<unsigned>(InterfaceKind::n_kinds) + 1>
+      begin{};
+
+    std::size_t
+    n() const
+    {
+      return cell_minus.size();
+    }
+
+    std::uint32_t
+    n_of_kind(InterfaceKind kind) const
+    {
+      const auto k = static_cast<unsigned>(kind);
+      return begin[k + 1] - begin[k];
+    }
+  };
+
+  /// Outer boundary edges of owned cells.
+  struct BoundaryEdges
+  {
+    std::vector<std::uint32_t> cell;
+    std::vector<std::uint8_t>  nodes;  ///< 2 per edge: local nodes of its ends
+    std::vector<double>        normal; ///< 2 per edge, outward unit normal
+    std::vector<double>        length; ///< [m]
+    std::vector<std::uint8_t>  boundary_id;
+
+    std::size_t
+    n() const
+    {
+      return cell.size();
+    }
+  };
+
+  /// Which owned cells go to which rank, and where the ghosts of each rank are.
+  struct GhostPlan
+  {
+    struct Neighbour
+    {
+      int                        rank = 0;
+      std::vector<std::uint32_t> send_cells; ///< owned cells, by global index
+      std::uint32_t receive_begin = 0;       ///< first ghost cell of this rank
+      std::uint32_t receive_count = 0;
+    };
+    std::vector<Neighbour> neighbours;
+  };
+
+  struct OfflineData
+  {
+    Cells         cells;
+    Interfaces    interfaces;
+    BoundaryEdges boundary;
+    GhostPlan     ghosts;
+  };
+} // namespace fracas::core
+
+#endif

@@ -1,0 +1,78 @@
+#ifndef fracas_postprocess_interface_h
+#define fracas_postprocess_interface_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <fracas/base/plugin_registry.h>
+#include <fracas/base/statistics.h>
+
+#include <string>
+
+namespace fracas
+{
+  class Simulator;
+}
+
+namespace fracas::postprocess
+{
+  /**
+   * A postprocessor: selected by name in Postprocessors/List of
+   * postprocessors, its parameters in the subsection of its name. execute()
+   * runs at every output step, adds columns to the statistics row and
+   * returns a line for the screen (or nothing). Work that must happen every
+   * time step (receivers) goes into after_step(), which is called only for
+   * the postprocessors that say they need it.
+   */
+  class Interface
+  {
+  public:
+    virtual ~Interface() = default;
+
+    /// Reads the parameters; prm is inside this plugin's subsection.
+    virtual void
+    parse_parameters(dealii::ParameterHandler &prm)
+    {
+      (void)prm;
+    }
+
+    /// Called once, after the simulator is set up and before the first step.
+    virtual void
+    initialize(const Simulator &simulator)
+    {
+      (void)simulator;
+    }
+
+    /// True if after_step() must be called at every time step.
+    virtual bool
+    needs_every_step() const
+    {
+      return false;
+    }
+
+    virtual void
+    after_step(const Simulator &simulator)
+    {
+      (void)simulator;
+    }
+
+    virtual std::string
+    execute(const Simulator &simulator, Statistics &statistics) = 0;
+
+    /// Called once after the last step.
+    virtual void
+    finalize(const Simulator &simulator)
+    {
+      (void)simulator;
+    }
+  };
+
+  using Registry = PluginRegistry<Interface>;
+} // namespace fracas::postprocess
+
+#define FRACAS_REGISTER_POSTPROCESSOR(Class, name, description) \
+  FRACAS_REGISTER_PLUGIN(::fracas::postprocess::Interface,      \
+                         Class,                                 \
+                         name,                                  \
+                         description)
+
+#endif

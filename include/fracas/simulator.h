@@ -1,0 +1,155 @@
+#ifndef fracas_simulator_h
+#define fracas_simulator_h
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/parsed_function.h>
+#include <deal.II/base/timer.h>
+
+#include <fracas/base/statistics.h>
+#include <fracas/core/elastic_operator.h>
+#include <fracas/core/ghost_exchange.h>
+#include <fracas/core/material.h>
+#include <fracas/core/offline_data.h>
+#include <fracas/core/time_integrator.h>
+#include <fracas/mesh/discretization.h>
+#include <fracas/postprocess/interface.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fracas
+{
+  /// Time-stepping parameters.
+  struct TimeParameters
+  {
+    double end_time        = 1;   ///< [s]
+    double cfl_number      = 0.9; ///< fraction of the stable step
+    double user_time_step  = 0;   ///< [s]; 0: CFL number * stable step
+    double output_interval = 0.1; ///< [s]
+  };
+
+  /// Parameters of the coupling of intact interfaces.
+  struct CouplingParameters
+  {
+    std::string  coupling        = "penalty";
+    double       penalty_factor  = 100; ///< k = factor * E / h
+    unsigned int points_per_edge = 2;
+  };
+
+  /**
+   * Owns the discretization, the offline data, the operator, the time
+   * integrator and the postprocessors, and runs the time loop.
+   */
+  class Simulator
+  {
+  public:
+    explicit Simulator(MPI_Comm communicator);
+    ~Simulator();
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /// Reads and checks every parameter; throws InputError naming the
+    /// parameter.
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    void
+    run();
+
+    // Read-only access for the postprocessors.
+    double
+    time() const
+    {
+      return current_time;
+    }
+    unsigned long
+    step_number() const
+    {
+      return current_step;
+    }
+    double
+    time_step() const
+    {
+      return dt;
+    }
+    MPI_Comm
+    communicator() const
+    {
+      return mpi_communicator;
+    }
+    const std::string &
+    output_directory() const
+    {
+      return output_dir;
+    }
+    const mesh::Discretization &
+    discretization() const
+    {
+      return *discretization_;
+    }
+    const core::OfflineData &
+    offline_data() const
+    {
+      return offline;
+    }
+    const core::Material &
+    material() const
+    {
+      return material_;
+    }
+    const core::ElasticOperator &
+    elastic_operator() const
+    {
+      return *op;
+    }
+    const core::TimeIntegrator &
+    integrator() const
+    {
+      return *time_integrator;
+    }
+    dealii::ConditionalOStream &
+    log() const
+    {
+      return pcout;
+    }
+
+  private:
+    void
+    setup();
+    void
+    setup_time_step();
+    void
+    set_initial_conditions();
+    void
+    print_offline_summary() const;
+    void
+    output();
+
+    MPI_Comm                                             mpi_communicator;
+    mutable dealii::ConditionalOStream                   pcout;
+    std::unique_ptr<mesh::Discretization>                discretization_;
+    core::OfflineData                                    offline;
+    core::Material                                       material_;
+    TimeParameters                                       time_parameters;
+    CouplingParameters                                   coupling;
+    std::string                                          output_dir;
+    std::unique_ptr<core::ElasticOperator>               op;
+    std::unique_ptr<core::GhostExchange>                 exchange;
+    std::unique_ptr<core::TimeIntegrator>                time_integrator;
+    dealii::Functions::ParsedFunction<2>                 initial_displacement;
+    dealii::Functions::ParsedFunction<2>                 initial_velocity;
+    std::vector<std::unique_ptr<postprocess::Interface>> postprocessors;
+    std::vector<postprocess::Interface *> every_step_postprocessors;
+    Statistics                            statistics;
+    double                                current_time = 0;
+    unsigned long                         current_step = 0;
+    double                                dt           = 0;
+    double                                stable_dt    = 0;
+    mutable dealii::TimerOutput           timer;
+  };
+} // namespace fracas
+
+#endif

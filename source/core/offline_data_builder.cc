@@ -1,0 +1,271 @@
+#include <deal.II/grid/tria.h>
+
+#include <fracas/core/offline_data_builder.h>
+#include <fracas/mesh/discretization.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace fracas::core
+{
+  using namespace dealii;
+  using CellIterator = Triangulation<2>::active_cell_iterator;
+
+  namespace
+  {
+    void
+    append_geometry(Cells &cells, const CellIterator &cell)
+    {
+      double x[3], y[3];
+      for (unsigned int i = 0; i < 3; ++i)
+        {
+          x[i] = cell->vertex(i)[0];
+          y[i] = cell->vertex(i)[1];
+          cells.coordinates.push_back(x[i]);
+          cells.coordinates.push_back(y[i]);
+        }
+      const double twice_area =
+        (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+      const double gx[3] = {(y[1] - y[2]) / twice_area,
+                            (y[2] - y[0]) / twice_area,
+                            (y[0] - y[1]) / twice_area};
+      const double gy[3] = {(x[2] - x[1]) / twice_area,
+                            (x[0] - x[2]) / twice_area,
+                            (x[1] - x[0]) / twice_area};
+      cells.gradient.insert(cells.gradient.end(), gx, gx + 3);
+      cells.gradient.insert(cells.gradient.end(), gy, gy + 3);
+      cells.area.push_back(0.5 * std::abs(twice_area));
+      double longest = 0;
+      for (unsigned int i = 0; i < 3; ++i)
+        longest =
+          std::max(longest,
+                   std::hypot(x[(i + 1) % 3] - x[i], y[(i + 1) % 3] - y[i]));
+      cells.size.push_back(std::abs(twice_area) / longest);
+      cells.global_index.push_back(cell->global_active_cell_index());
+    }
+
+    unsigned int
+    local_node(const CellIterator &cell, const unsigned int vertex_index)
+    {
+      for (unsigned int i = 0; i < 3; ++i)
+        if (cell->vertex_index(i) == vertex_index)
+          return i;
+      AssertThrow(false, ExcInternalError());
+      return 0;
+    }
+
+    InterfaceKind
+    kind_of(const types::manifold_id id)
+    {
+      if (id == mesh::face_tag::fault)
+        return InterfaceKind::fault;
+      if (id == mesh::face_tag::energy_surface)
+        return InterfaceKind::energy_surface;
+      return InterfaceKind::plain;
+    }
+
+    /// One interface before sorting by kind.
+    struct RawInterface
+    {
+      InterfaceKind               kind;
+      std::uint32_t               minus, plus;
+      std::array<std::uint8_t, 4> nodes;
+      double                      nx, ny, length;
+      std::uint8_t                owned;
+    };
+
+    /// Orders cells: owned first (iterator order), then ghost face neighbours
+    /// by (owner, global index).
+    std::map<CellIterator, std::uint32_t>
+    number_cells(const parallel::fullydistributed::Triangulation<2> &tria,
+                 Cells                                              &cells,
+                 std::vector<CellIterator>                          &ordered)
+    {
+      std::map<CellIterator, std::uint32_t> index;
+      for (const auto &cell : tria.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            index[cell] = ordered.size();
+            ordered.push_back(cell);
+          }
+      cells.n_owned = ordered.size();
+
+      std::vector<std::tuple<unsigned int, std::uint64_t, CellIterator>> ghosts;
+      for (std::size_t c = 0; c < cells.n_owned; ++c)
+        for (const unsigned int f : ordered[c]->face_indices())
+          if (!ordered[c]->at_boundary(f))
+            {
+              const auto neighbour = ordered[c]->neighbor(f);
+              if (!neighbour->is_locally_owned())
+                ghosts.emplace_back(neighbour->subdomain_id(),
+                                    neighbour->global_active_cell_index(),
+                                    neighbour);
+            }
+      std::sort(ghosts.begin(), ghosts.end(), [](const auto &a, const auto &b) {
+        return std::tie(std::get<0>(a), std::get<1>(a)) <
+               std::tie(std::get<0>(b), std::get<1>(b));
+      });
+      ghosts.erase(std::unique(ghosts.begin(),
+                               ghosts.end(),
+                               [](const auto &a, const auto &b) {
+                                 return std::get<1>(a) == std::get<1>(b);
+                               }),
+                   ghosts.end());
+      for (const auto &g : ghosts)
+        {
+          index[std::get<2>(g)] = ordered.size();
+          ordered.push_back(std::get<2>(g));
+        }
+      cells.n_ghost = ghosts.size();
+      for (const auto &cell : ordered)
+        append_geometry(cells, cell);
+      return index;
+    }
+
+    RawInterface
+    make_interface(const CellIterator                          &cell,
+                   const unsigned int                           f,
+                   const CellIterator                          &neighbour,
+                   const std::map<CellIterator, std::uint32_t> &index)
+    {
+      const bool cell_is_minus = cell->global_active_cell_index() <
+                                 neighbour->global_active_cell_index();
+      const CellIterator &minus = cell_is_minus ? cell : neighbour;
+      const CellIterator &plus  = cell_is_minus ? neighbour : cell;
+      const auto          face  = cell->face(f);
+      const unsigned int  a = face->vertex_index(0), b = face->vertex_index(1);
+      RawInterface        r;
+      r.kind  = kind_of(face->manifold_id());
+      r.minus = index.at(minus);
+      r.plus  = index.at(plus);
+      r.nodes = {{static_cast<std::uint8_t>(local_node(minus, a)),
+                  static_cast<std::uint8_t>(local_node(minus, b)),
+                  static_cast<std::uint8_t>(local_node(plus, a)),
+                  static_cast<std::uint8_t>(local_node(plus, b))}};
+      const Tensor<1, 2> edge = face->vertex(1) - face->vertex(0);
+      r.length                = edge.norm();
+      Tensor<1, 2> normal({edge[1] / r.length, -edge[0] / r.length});
+      if (normal * (plus->center() - minus->center()) < 0)
+        normal *= -1;
+      r.nx    = normal[0];
+      r.ny    = normal[1];
+      r.owned = (minus->is_locally_owned() ? 1 : 0) |
+                (plus->is_locally_owned() ? 2 : 0);
+      return r;
+    }
+
+    void
+    fill_interfaces(Interfaces                &out,
+                    std::vector<RawInterface> &raw,
+                    const Cells               &cells)
+    {
+      std::stable_sort(raw.begin(),
+                       raw.end(),
+                       [](const auto &a, const auto &b) {
+                         return a.kind < b.kind;
+                       });
+      out.begin.fill(0);
+      for (const auto &r : raw)
+        {
+          out.cell_minus.push_back(r.minus);
+          out.cell_plus.push_back(r.plus);
+          out.nodes.insert(out.nodes.end(), r.nodes.begin(), r.nodes.end());
+          out.normal.push_back(r.nx);
+          out.normal.push_back(r.ny);
+          out.length.push_back(r.length);
+          out.size.push_back(std::min(cells.size[r.minus], cells.size[r.plus]));
+          out.owned.push_back(r.owned);
+          ++out.begin[static_cast<unsigned>(r.kind) + 1];
+        }
+      for (unsigned int k = 1; k < out.begin.size(); ++k)
+        out.begin[k] += out.begin[k - 1];
+    }
+
+    void
+    add_boundary_edge(BoundaryEdges      &b,
+                      const CellIterator &cell,
+                      const unsigned int  f,
+                      const std::uint32_t c)
+    {
+      const auto face = cell->face(f);
+      b.cell.push_back(c);
+      b.nodes.push_back(local_node(cell, face->vertex_index(0)));
+      b.nodes.push_back(local_node(cell, face->vertex_index(1)));
+      const Tensor<1, 2> edge   = face->vertex(1) - face->vertex(0);
+      const double       length = edge.norm();
+      Tensor<1, 2>       normal({edge[1] / length, -edge[0] / length});
+      if (normal * (face->center() - cell->center()) < 0)
+        normal *= -1;
+      b.normal.push_back(normal[0]);
+      b.normal.push_back(normal[1]);
+      b.length.push_back(length);
+      b.boundary_id.push_back(static_cast<std::uint8_t>(face->boundary_id()));
+    }
+
+    /// Owned cells that are face neighbours of each other rank's cells, by
+    /// global index.
+    GhostPlan
+    make_ghost_plan(const std::vector<CellIterator> &ordered,
+                    const Cells                     &cells)
+    {
+      std::map<int, std::vector<std::pair<std::uint64_t, std::uint32_t>>> send;
+      for (std::uint32_t c = 0; c < cells.n_owned; ++c)
+        for (const unsigned int f : ordered[c]->face_indices())
+          if (!ordered[c]->at_boundary(f) &&
+              !ordered[c]->neighbor(f)->is_locally_owned())
+            send[ordered[c]->neighbor(f)->subdomain_id()].emplace_back(
+              cells.global_index[c], c);
+      GhostPlan plan;
+      for (auto &[rank, list] : send)
+        {
+          std::sort(list.begin(), list.end());
+          list.erase(std::unique(list.begin(), list.end()), list.end());
+          GhostPlan::Neighbour n;
+          n.rank = rank;
+          for (const auto &entry : list)
+            n.send_cells.push_back(entry.second);
+          for (std::uint32_t g = cells.n_owned; g < cells.n_total(); ++g)
+            if (static_cast<int>(ordered[g]->subdomain_id()) == rank)
+              {
+                if (n.receive_count == 0)
+                  n.receive_begin = g;
+                ++n.receive_count;
+              }
+          plan.neighbours.push_back(std::move(n));
+        }
+      return plan;
+    }
+  } // namespace
+
+  OfflineData
+  build_offline_data(const parallel::fullydistributed::Triangulation<2> &tria)
+  {
+    OfflineData               data;
+    std::vector<CellIterator> ordered;
+    const auto                index = number_cells(tria, data.cells, ordered);
+
+    std::vector<RawInterface> raw;
+    for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
+      for (const unsigned int f : ordered[c]->face_indices())
+        {
+          const auto &cell = ordered[c];
+          if (cell->at_boundary(f))
+            {
+              add_boundary_edge(data.boundary, cell, f, c);
+              continue;
+            }
+          const auto neighbour = cell->neighbor(f);
+          // An edge between two owned cells is added once, from its minus side.
+          if (neighbour->is_locally_owned() &&
+              neighbour->global_active_cell_index() <
+                cell->global_active_cell_index())
+            continue;
+          raw.push_back(make_interface(cell, f, neighbour, index));
+        }
+    fill_interfaces(data.interfaces, raw, data.cells);
+    data.ghosts = make_ghost_plan(ordered, data.cells);
+    return data;
+  }
+} // namespace fracas::core
