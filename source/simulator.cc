@@ -21,7 +21,6 @@ namespace fracas
     , discretization_(std::make_unique<mesh::Discretization>(communicator))
     , initial_displacement(2)
     , initial_velocity(2)
-    , timer(communicator, pcout, TimerOutput::never, TimerOutput::wall_times)
   {}
 
   Simulator::~Simulator() = default;
@@ -116,6 +115,36 @@ namespace fracas
     prm.leave_subsection();
   }
 
+  namespace
+  {
+    /// Reads a ParsedFunction in subsection @p name; a bad expression names the
+    /// parameter.
+    void
+    parse_function(ParameterHandler             &prm,
+                   const std::string            &name,
+                   Functions::ParsedFunction<2> &function)
+    {
+      prm.enter_subsection(name);
+      const std::string expression = prm.get("Function expression");
+      try
+        {
+          function.parse_parameters(prm);
+          // muparser compiles lazily: evaluate once so that errors show here.
+          for (unsigned int component = 0; component < function.n_components;
+               ++component)
+            (void)function.value(Point<2>(), component);
+        }
+      catch (const ExceptionBase &e)
+        {
+          prm.leave_subsection();
+          throw InputError("Initial conditions/" + name +
+                           "/Function expression = <" + expression +
+                           "> does not parse: " + describe(e));
+        }
+      prm.leave_subsection();
+    }
+  } // namespace
+
   void
   Simulator::parse_parameters(ParameterHandler &prm)
   {
@@ -127,9 +156,9 @@ namespace fracas
     material_.c_s     = prm.get_double("S-wave speed");
     prm.leave_subsection();
     require(material_.c_p > std::sqrt(4.0 / 3.0) * material_.c_s,
-            "Material/P-wave speed = " + std::to_string(material_.c_p) +
+            "Material/P-wave speed = " + format_number(material_.c_p) +
               " m/s: must exceed sqrt(4/3) * S-wave speed = " +
-              std::to_string(std::sqrt(4.0 / 3.0) * material_.c_s) + " m/s.");
+              format_number(std::sqrt(4.0 / 3.0) * material_.c_s) + " m/s.");
 
     prm.enter_subsection("Interfaces");
     coupling.coupling        = prm.get("Coupling");
@@ -150,21 +179,8 @@ namespace fracas
     require(!output_dir.empty(), "Output/Directory: must not be empty.");
 
     prm.enter_subsection("Initial conditions");
-    try
-      {
-        prm.enter_subsection("Displacement");
-        initial_displacement.parse_parameters(prm);
-        prm.leave_subsection();
-        prm.enter_subsection("Velocity");
-        initial_velocity.parse_parameters(prm);
-        prm.leave_subsection();
-      }
-    catch (const ExceptionBase &e)
-      {
-        throw InputError(
-          "Initial conditions: the function expression does not parse: " +
-          describe(e));
-      }
+    parse_function(prm, "Displacement", initial_displacement);
+    parse_function(prm, "Velocity", initial_velocity);
     prm.leave_subsection();
 
     prm.enter_subsection("Postprocessors");
@@ -185,11 +201,11 @@ namespace fracas
   Simulator::setup()
   {
     {
-      TimerOutput::Scope scope(timer, "setup: mesh");
+      TimerOutput::Scope scope(*timer, "setup: mesh");
       discretization_->setup(pcout.get_stream());
     }
     {
-      TimerOutput::Scope scope(timer, "setup: offline data");
+      TimerOutput::Scope scope(*timer, "setup: offline data");
       offline = core::build_offline_data(discretization_->triangulation());
       discretization_->clear_face_tags();
     }
@@ -233,8 +249,8 @@ namespace fracas
       {
         require(
           time_parameters.user_time_step <= stable_dt,
-          "Time/Time step = " + std::to_string(time_parameters.user_time_step) +
-            " s is above the stable bound " + std::to_string(stable_dt) +
+          "Time/Time step = " + format_number(time_parameters.user_time_step) +
+            " s is above the stable bound " + format_number(stable_dt) +
             " s (2 / omega_max of this mesh, material and coupling); choose at most that.");
         dt = time_parameters.user_time_step;
       }
@@ -329,7 +345,7 @@ namespace fracas
   void
   Simulator::output()
   {
-    TimerOutput::Scope scope(timer, "output");
+    TimerOutput::Scope scope(*timer, "output");
     statistics.begin_row(current_time, current_step);
     std::string line;
     for (auto &p : postprocessors)
@@ -347,6 +363,27 @@ namespace fracas
   void
   Simulator::run()
   {
+    timer = std::make_unique<TimerOutput>(mpi_communicator,
+                                          pcout,
+                                          TimerOutput::never,
+                                          TimerOutput::wall_times);
+    try
+      {
+        run_time_loop();
+      }
+    catch (const InputError &)
+      {
+        // Every rank sees the same input error: finish the timer collectively
+        // and quietly before the error reaches main().
+        timer.reset();
+        throw;
+      }
+    timer->print_wall_time_statistics(mpi_communicator);
+  }
+
+  void
+  Simulator::run_time_loop()
+  {
     setup();
     const double end_time    = time_parameters.end_time;
     const double interval    = time_parameters.output_interval;
@@ -358,7 +395,7 @@ namespace fracas
     while (current_time < end_time - 1e-6 * dt)
       {
         {
-          TimerOutput::Scope scope(timer, "time steps");
+          TimerOutput::Scope scope(*timer, "time steps");
           time_integrator->step(dt);
         }
         current_time += dt;
@@ -385,6 +422,5 @@ namespace fracas
           << seconds << " s wall, "
           << (seconds > 0 ? cells * current_step / seconds : 0.0)
           << " element-steps/s\n";
-    timer.print_wall_time_statistics(mpi_communicator);
   }
 } // namespace fracas

@@ -118,6 +118,8 @@ namespace fracas
 
   private:
     void
+    run_time_loop();
+    void
     setup();
     void
     setup_time_step();
@@ -148,7 +150,7 @@ namespace fracas
     unsigned long                         current_step = 0;
     double                                dt           = 0;
     double                                stable_dt    = 0;
-    mutable dealii::TimerOutput           timer;
+    std::unique_ptr<dealii::TimerOutput>  timer;
   };
 } // namespace fracas
 

@@ -13,11 +13,18 @@ namespace fracas
   {
     std::ostringstream out;
     exception.print_info(out);
-    std::string text = out.str();
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    // deal.II indents its messages over several lines: make it one line.
+    std::string text;
+    for (const char c : out.str())
+      {
+        const bool space = (c == '\n' || c == ' ' || c == '\t');
+        if (!space)
+          text += c;
+        else if (!text.empty() && text.back() != ' ')
+          text += ' ';
+      }
+    while (!text.empty() && text.back() == ' ')
       text.pop_back();
-    while (!text.empty() && (text.front() == '\n' || text.front() == ' '))
-      text.erase(0, 1);
     return text;
   }
 
@@ -26,6 +33,15 @@ namespace fracas
   {
     if (!condition)
       throw InputError(message);
+  }
+
+  std::string
+  format_number(const double value)
+  {
+    std::ostringstream out;
+    out.precision(6);
+    out << value;
+    return out.str();
   }
 
   void

@@ -130,18 +130,18 @@ namespace fracas::mesh
         "x min, x max, y min, y max: the domain must contain the origin strictly "
         "(x min < 0 < x max, y min < 0 < y max).");
     require(0.5 * g.fault_length < std::min(-g.x_min, g.x_max),
-            r + "Fault length = " + std::to_string(g.fault_length) +
+            r + "Fault length = " + format_number(g.fault_length) +
               " m: the fault must end inside the domain (half-length < " +
-              std::to_string(std::min(-g.x_min, g.x_max)) + " m).");
+              format_number(std::min(-g.x_min, g.x_max)) + " m).");
     require(g.h_fault > 0, r + "Fault element size: must be > 0 m.");
     require(g.h_far >= g.h_fault,
-            r + "Far element size = " + std::to_string(g.h_far) +
+            r + "Far element size = " + format_number(g.h_far) +
               " m: must be at least the Fault element size (" +
-              std::to_string(g.h_fault) + " m).");
+              format_number(g.h_fault) + " m).");
     const double extent = std::max(g.x_max - g.x_min, g.y_max - g.y_min);
     require(
       g.h_fault >= 1e-5 * extent,
-      r + "Fault element size = " + std::to_string(g.h_fault) +
+      r + "Fault element size = " + format_number(g.h_fault) +
         " m: below 1e-5 of the domain size; refusing to build more than ~1e10 cells.");
     require(
       g.size_growth_rate > 0 || g.h_far == g.h_fault,
@@ -276,7 +276,7 @@ namespace fracas::mesh
 
     tria->create_triangulation(description);
     const double expected =
-      (source == "file") ? mesh_report.fault_length : rectangle.fault_length;
+      (source == "file") ? 0.0 : rectangle.fault_length;
     if (Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
       log << format_report(mesh_report, expected) << std::flush;
   }

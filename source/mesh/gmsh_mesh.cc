@@ -4,6 +4,7 @@
 #include <gmsh.h>
 
 #include <cmath>
+#include <fstream>
 #include <optional>
 #include <sstream>
 #include <unordered_map>
@@ -225,6 +226,8 @@ namespace fracas::mesh
   MeshData
   read_msh_file(const std::string &file_name)
   {
+    if (!std::ifstream(file_name))
+      throw InputError("Mesh/File name: cannot open <" + file_name + ">.");
     GmshSession session;
     try
       {

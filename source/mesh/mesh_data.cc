@@ -167,14 +167,14 @@ namespace fracas::mesh
         << " deg, area = " << r.area << " m^2\n";
     if (r.n_fault_edges > 0)
       {
-        const double rel = expected_fault_length > 0 ?
-                             std::abs(r.fault_length - expected_fault_length) /
-                               expected_fault_length :
-                             0.0;
-        out << std::setprecision(3)
-            << "Mesh check: fault length relative error = " << rel
-            << ", fault edges seen from two cells = " << r.fault_edges_two_sided
-            << " of " << r.n_fault_edges << "\n";
+        out << std::setprecision(3) << "Mesh check: ";
+        if (expected_fault_length > 0)
+          out << "fault length relative error = "
+              << std::abs(r.fault_length - expected_fault_length) / expected_fault_length;
+        else
+          out << "fault length = " << r.fault_length << " m";
+        out << ", fault edges seen from two cells = " << r.fault_edges_two_sided << " of "
+            << r.n_fault_edges << "\n";
       }
     if (r.n_s0_edges > 0)
       out << "Mesh check: S_0 closed = " << (r.s0_closed ? "yes" : "no")

@@ -29,9 +29,13 @@ namespace fracas
   describe(const dealii::ExceptionBase &exception);
 
   /// Reads a double and checks it against a bound that depends on other
-  /// entries.
+  /// Throws InputError(message) unless @p condition holds.
   void
   require(bool condition, const std::string &message);
+
+  /// A number with 6 significant digits, for messages.
+  std::string
+  format_number(double value);
 } // namespace fracas
 
 #endif

@@ -1,0 +1,261 @@
+#!/usr/bin/env python3
+"""Test driver for fracas's ctest tests (standard library only).
+
+Subcommands (the command to test follows `--`):
+  expect-error --pattern REGEX -- CMD...   CMD must fail (exit 1, no crash) and
+                                           its stderr must match REGEX
+  figures --expected FILE --select REGEX [--rtol R] [--atol A] -- CMD...
+                                           the stdout lines matching REGEX must
+                                           equal FILE, numbers to the tolerances
+  mesh -- CMD...                           mesh checks on CMD's screen output
+  partition --area A -- CMD...             2-rank checks on CMD's screen output
+  output --dir DIR --cells N --steps K -- CMD...
+                                           the VTU/PVTU/PVD series and statistics
+  topology-differs -- CMD1 --next CMD2         two meshes differ in topology
+  same-statistics --columns C1,C2 --rtol R DIR1 DIR2
+                                           statistics.csv of two runs agree
+"""
+import argparse
+import base64
+import csv
+import math
+import os
+import re
+import struct
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+failures = []
+
+
+def check(condition, message):
+    print(("ok:   " if condition else "FAIL: ") + message)
+    if not condition:
+        failures.append(message)
+
+
+def run(command, expect_success=True):
+    result = subprocess.run(command, capture_output=True, text=True)
+    if expect_success and result.returncode != 0:
+        print(result.stdout)
+        print(result.stderr, file=sys.stderr)
+        sys.exit(f"command failed with exit code {result.returncode}: {' '.join(command)}")
+    return result
+
+
+def number(pattern, text, group=1):
+    match = re.search(pattern, text)
+    if not match:
+        sys.exit(f"pattern not found in output: {pattern}")
+    return match.group(group)
+
+
+def expect_error(args, command):
+    result = run(command, expect_success=False)
+    print(result.stderr.strip())
+    check(result.returncode == 1, f"exit code 1 (got {result.returncode})")
+    check(re.search(args.pattern, result.stderr, re.S) is not None,
+          f"the message names <{args.pattern}>")
+    check("Stacktrace" not in result.stderr and "internal error" not in result.stderr,
+          "a clean message, no stack trace")
+
+
+def tokens(line):
+    return re.findall(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[^\s\d.+-]+|\S", line)
+
+
+def is_number(token):
+    try:
+        float(token)
+        return True
+    except ValueError:
+        return False
+
+
+def figures(args, command):
+    result = run(command)
+    selected = [l for l in result.stdout.splitlines() if re.search(args.select, l)]
+    with open(args.expected) as f:
+        expected = [l.rstrip("\n") for l in f if l.strip()]
+    check(len(selected) == len(expected), f"{len(expected)} lines selected (got {len(selected)})")
+    for got, want in zip(selected, expected):
+        g, w = tokens(got), tokens(want)
+        same = len(g) == len(w)
+        for a, b in zip(g, w):
+            if is_number(a) and is_number(b):
+                x, y = float(a), float(b)
+                same = same and abs(x - y) <= args.atol + args.rtol * abs(y)
+            else:
+                same = same and a == b
+        check(same, f"'{got}' matches '{want}' (rtol {args.rtol}, atol {args.atol})")
+
+
+def mesh(args, command):
+    out = run(command).stdout
+    print("\n".join(l for l in out.splitlines() if l.startswith("Mesh")))
+    rel = float(number(r"fault length relative error = (\S+),", out))
+    check(rel <= 1e-12, f"total fault-edge length equals the fault length to 1e-12 (error {rel})")
+    two, total = map(int, re.search(r"fault edges seen from two cells = (\d+) of (\d+)", out).groups())
+    check(total > 0 and two == total, f"every fault edge has two cells ({two} of {total})")
+    check("S_0 closed = yes" in out, "S_0 is closed")
+    two, total = map(int, re.search(r"S_0 edges seen from two cells = (\d+) of (\d+)", out).groups())
+    check(total > 0 and two == total, f"every S_0 edge has two cells ({two} of {total})")
+    n_fault_interfaces = int(number(r"Interfaces: (\d+) fault", out))
+    check(n_fault_interfaces == total_fault_edges(out),
+          "the distributed mesh has one fault interface per fault edge")
+    length = float(number(r"fault length = (\S+) m", out))
+    expected = args.fault_length
+    if expected:
+        check(abs(length - expected) <= 1e-12 * expected,
+              f"fault length from the distributed interfaces {length} m = {expected} m")
+    angle = float(number(r"minimum angle = (\S+) deg", out))
+    check(angle > 20, f"minimum angle {angle} deg > 20 deg")
+
+
+def total_fault_edges(out):
+    return int(number(r"(\d+) fault edges", out))
+
+
+def partition(args, command):
+    out = run(command).stdout
+    print("\n".join(l for l in out.splitlines() if l.startswith(("Distributed", "Partition", "Interfaces"))))
+    ranks = int(number(r"Distributed: (\d+) rank", out))
+    check(ranks == 2, "runs on 2 ranks")
+    area = float(number(r"area = (\S+) m\^2\n", out + "\n"))
+    check(abs(area - args.area) <= 1e-12 * args.area, f"cell areas sum to the domain area ({area} m^2)")
+    faces, seen, matched = map(int, re.search(
+        r"Partition: (\d+) faces between ranks, seen (\d+) times .*?, (\d+) matched", out).groups())
+    check(faces > 0, f"{faces} faces lie between the ranks")
+    check(seen == 2 * faces, f"each is seen from both ranks ({seen} = 2 x {faces})")
+    check(matched == seen, f"each is matched with its ghost neighbour ({matched} of {seen})")
+
+
+def decode_array(text):
+    raw = base64.b64decode(text.strip())
+    (n_bytes,) = struct.unpack("<Q", raw[:8])
+    return raw[8:8 + n_bytes], n_bytes
+
+
+def check_vtu(path, expected_point_fields, expected_cell_fields):
+    root = ET.parse(path).getroot()  # raises on malformed XML
+    piece = root.find("UnstructuredGrid/Piece")
+    n_cells = int(piece.get("NumberOfCells"))
+    n_points = int(piece.get("NumberOfPoints"))
+    ok = n_points == 3 * n_cells
+    point_fields = {a.get("Name"): a for a in piece.findall("PointData/DataArray")}
+    cell_fields = {a.get("Name"): a for a in piece.findall("CellData/DataArray")}
+    ok = ok and set(point_fields) == set(expected_point_fields) and set(cell_fields) == set(expected_cell_fields)
+    for name, array in point_fields.items():
+        data, n_bytes = decode_array(array.text)
+        ok = ok and n_bytes == 4 * 3 * n_points and len(data) == n_bytes
+        values = struct.unpack(f"<{3 * n_points}f", data)
+        ok = ok and all(math.isfinite(v) for v in values)
+    for name, array in cell_fields.items():
+        data, n_bytes = decode_array(array.text)
+        ok = ok and n_bytes == 4 * n_cells
+    return ok, n_cells
+
+
+def output(args, command):
+    run(command)
+    point_fields = ["displacement", "velocity"]
+    cell_fields = ["stress_xx", "stress_yy", "stress_xy", "rank"]
+    pvd = os.path.join(args.dir, "solution.pvd")
+    check(os.path.isfile(pvd), "solution.pvd exists")
+    datasets = ET.parse(pvd).getroot().findall("Collection/DataSet")
+    check(len(datasets) == args.steps, f"the PVD indexes {args.steps} output steps (got {len(datasets)})")
+    times = [float(d.get("timestep")) for d in datasets]
+    check(times == sorted(times) and len(set(times)) == len(times), "PVD times increase")
+    all_ok = True
+    for d in datasets:
+        pvtu = os.path.join(args.dir, d.get("file"))
+        root = ET.parse(pvtu).getroot()
+        names = {a.get("Name") for a in root.findall("PUnstructuredGrid/PPointData/PDataArray")} | \
+                {a.get("Name") for a in root.findall("PUnstructuredGrid/PCellData/PDataArray")}
+        all_ok = all_ok and names == set(point_fields + cell_fields)
+        total = 0
+        pieces = root.findall("PUnstructuredGrid/Piece")
+        for p in pieces:
+            ok, n = check_vtu(os.path.join(os.path.dirname(pvtu), p.get("Source")), point_fields, cell_fields)
+            all_ok = all_ok and ok
+            total += n
+        all_ok = all_ok and total == args.cells and len(pieces) == args.ranks
+    check(all_ok, f"every PVTU and VTU is well-formed XML with {args.cells} cells in {args.ranks} piece(s) "
+                  f"and the fields {point_fields + cell_fields}")
+    with open(os.path.join(args.dir, "statistics.csv")) as f:
+        rows = list(csv.DictReader(f))
+    check(len(rows) == args.steps, f"statistics.csv has one row per output step ({len(rows)})")
+    check(all(r["time"] and r["step"] for r in rows), "statistics.csv rows carry time and step")
+
+
+def topology_differs(args, commands):
+    outs = [run(c).stdout for c in commands]
+    hashes = [number(r"topology hash = (\w+)", o) for o in outs]
+    cells = [int(number(r"Mesh: (\d+) cells", o)) for o in outs]
+    print(f"cells {cells}, hashes {hashes}")
+    check(hashes[0] != hashes[1], "the two meshes differ in topology (connectivity hash)")
+    check(cells[0] != cells[1], "the two meshes differ in cell count")
+
+
+def same_statistics(args):
+    tables = []
+    for d in args.dirs:
+        with open(os.path.join(d, "statistics.csv")) as f:
+            tables.append(list(csv.DictReader(f)))
+    check(len(tables[0]) == len(tables[1]) and len(tables[0]) > 1, "same number of rows")
+    worst = 0.0
+    for a, b in zip(*tables):
+        for column in args.columns.split(","):
+            x, y = float(a[column]), float(b[column])
+            scale = max(abs(x), abs(y), 1e-300)
+            worst = max(worst, abs(x - y) / scale)
+    check(worst <= args.rtol, f"columns {args.columns} agree to {args.rtol} relative (worst {worst:.3g})")
+
+
+def main():
+    argv = sys.argv[1:]
+    commands, rest = [], argv
+    if "--" in argv:
+        i = argv.index("--")
+        rest, tail = argv[:i], argv[i + 1:]
+        current = []
+        for a in tail:
+            if a == "--next":
+                commands.append(current)
+                current = []
+            else:
+                current.append(a)
+        commands.append(current)
+    parser = argparse.ArgumentParser()
+    parser.add_argument("mode")
+    parser.add_argument("--pattern")
+    parser.add_argument("--expected")
+    parser.add_argument("--select")
+    parser.add_argument("--rtol", type=float, default=0.0)
+    parser.add_argument("--atol", type=float, default=0.0)
+    parser.add_argument("--area", type=float)
+    parser.add_argument("--dir")
+    parser.add_argument("--cells", type=int)
+    parser.add_argument("--steps", type=int)
+    parser.add_argument("--ranks", type=int, default=1)
+    parser.add_argument("--columns")
+    parser.add_argument("--fault-length", type=float)
+    parser.add_argument("dirs", nargs="*")
+    args = parser.parse_intermixed_args(rest)
+    command = commands[0] if commands else []
+    {
+        "expect-error": lambda: expect_error(args, command),
+        "figures": lambda: figures(args, command),
+        "mesh": lambda: mesh(args, command),
+        "partition": lambda: partition(args, command),
+        "output": lambda: output(args, command),
+        "topology-differs": lambda: topology_differs(args, commands),
+        "same-statistics": lambda: same_statistics(args),
+    }[args.mode]()
+    print(f"{len(failures)} check(s) failed" if failures else "all checks passed")
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
