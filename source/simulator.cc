@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 
 namespace fracas
 {
@@ -26,178 +27,6 @@ namespace fracas
   Simulator::~Simulator() = default;
 
   void
-  Simulator::declare_parameters(ParameterHandler &prm)
-  {
-    mesh::Discretization::declare_parameters(prm);
-
-    prm.enter_subsection("Material");
-    prm.declare_entry("Density",
-                      "2670",
-                      Patterns::Double(1e-3),
-                      "Mass density rho [kg/m^3].");
-    prm.declare_entry("P-wave speed",
-                      "6000",
-                      Patterns::Double(1e-3),
-                      "P-wave speed c_p [m/s].");
-    prm.declare_entry(
-      "S-wave speed",
-      "3464",
-      Patterns::Double(1e-3),
-      "S-wave speed c_s [m/s]; c_p > sqrt(4/3) c_s (positive bulk modulus).");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Interfaces");
-    prm.declare_entry(
-      "Coupling",
-      "penalty",
-      Patterns::Selection("penalty"),
-      "Coupling of intact interfaces. `penalty': the FDEM joint, traction = k [u] "
-      "with k = Penalty factor * E / h, h the smaller altitude of the two cells.");
-    prm.declare_entry("Penalty factor",
-                      "100",
-                      Patterns::Double(1e-6, 1e8),
-                      "k h / E of the penalty coupling [-].");
-    prm.declare_entry(
-      "Points per edge",
-      "2",
-      Patterns::Integer(1, 2),
-      "Integration points per interface: 1 (midpoint) or 2 (Gauss).");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Time");
-    prm.declare_entry("End time",
-                      "1",
-                      Patterns::Double(0),
-                      "Simulated time [s].");
-    prm.declare_entry(
-      "CFL number",
-      "0.9",
-      Patterns::Double(1e-6, 1),
-      "Time step as a fraction of the stable bound 2 / omega_max [-].");
-    prm.declare_entry(
-      "Time step",
-      "0",
-      Patterns::Double(0),
-      "Time step [s]; 0: CFL number times the stable bound. A value above the "
-      "stable bound is refused.");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Output");
-    prm.declare_entry("Directory",
-                      "output",
-                      Patterns::DirectoryName(),
-                      "Directory of all output (created if missing).");
-    prm.declare_entry(
-      "Interval",
-      "0.1",
-      Patterns::Double(0),
-      "Simulated time between output steps [s]: a row of statistics.csv and the "
-      "postprocessors' output; 0: every time step.");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Initial conditions");
-    prm.enter_subsection("Displacement");
-    Functions::ParsedFunction<2>::declare_parameters(prm, 2);
-    prm.leave_subsection();
-    prm.enter_subsection("Velocity");
-    Functions::ParsedFunction<2>::declare_parameters(prm, 2);
-    prm.leave_subsection();
-    prm.leave_subsection();
-
-    prm.enter_subsection("Postprocessors");
-    prm.declare_entry(
-      "List of postprocessors",
-      "visualization, energy",
-      Patterns::MultipleSelection(postprocess::Registry::names()),
-      "Comma-separated postprocessors, run at every output step:" +
-        postprocess::Registry::documentation());
-    postprocess::Registry::declare_parameters(prm);
-    prm.leave_subsection();
-  }
-
-  namespace
-  {
-    /// Reads a ParsedFunction in subsection @p name; a bad expression names the
-    /// parameter.
-    void
-    parse_function(ParameterHandler             &prm,
-                   const std::string            &name,
-                   Functions::ParsedFunction<2> &function)
-    {
-      prm.enter_subsection(name);
-      const std::string expression = prm.get("Function expression");
-      try
-        {
-          function.parse_parameters(prm);
-          // muparser compiles lazily: evaluate once so that errors show here.
-          for (unsigned int component = 0; component < function.n_components;
-               ++component)
-            (void)function.value(Point<2>(), component);
-        }
-      catch (const ExceptionBase &e)
-        {
-          prm.leave_subsection();
-          throw InputError("Initial conditions/" + name +
-                           "/Function expression = <" + expression +
-                           "> does not parse: " + describe(e));
-        }
-      prm.leave_subsection();
-    }
-  } // namespace
-
-  void
-  Simulator::parse_parameters(ParameterHandler &prm)
-  {
-    discretization_->parse_parameters(prm);
-
-    prm.enter_subsection("Material");
-    material_.density = prm.get_double("Density");
-    material_.c_p     = prm.get_double("P-wave speed");
-    material_.c_s     = prm.get_double("S-wave speed");
-    prm.leave_subsection();
-    require(material_.c_p > std::sqrt(4.0 / 3.0) * material_.c_s,
-            "Material/P-wave speed = " + format_number(material_.c_p) +
-              " m/s: must exceed sqrt(4/3) * S-wave speed = " +
-              format_number(std::sqrt(4.0 / 3.0) * material_.c_s) + " m/s.");
-
-    prm.enter_subsection("Interfaces");
-    coupling.coupling        = prm.get("Coupling");
-    coupling.penalty_factor  = prm.get_double("Penalty factor");
-    coupling.points_per_edge = prm.get_integer("Points per edge");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Time");
-    time_parameters.end_time       = prm.get_double("End time");
-    time_parameters.cfl_number     = prm.get_double("CFL number");
-    time_parameters.user_time_step = prm.get_double("Time step");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Output");
-    output_dir                      = prm.get("Directory");
-    time_parameters.output_interval = prm.get_double("Interval");
-    prm.leave_subsection();
-    require(!output_dir.empty(), "Output/Directory: must not be empty.");
-
-    prm.enter_subsection("Initial conditions");
-    parse_function(prm, "Displacement", initial_displacement);
-    parse_function(prm, "Velocity", initial_velocity);
-    prm.leave_subsection();
-
-    prm.enter_subsection("Postprocessors");
-    postprocessors.clear();
-    for (const std::string &name :
-         Utilities::split_string_list(prm.get("List of postprocessors")))
-      {
-        postprocessors.push_back(postprocess::Registry::create(
-          name, "Postprocessors/List of postprocessors"));
-        prm.enter_subsection(name);
-        postprocessors.back()->parse_parameters(prm);
-        prm.leave_subsection();
-      }
-    prm.leave_subsection();
-  }
-
-  void
   Simulator::setup()
   {
     {
@@ -210,19 +39,31 @@ namespace fracas
       discretization_->clear_face_tags();
     }
     print_offline_summary();
-    op              = std::make_unique<core::ElasticOperator>(offline,
+    initial_stress_model->initialize(material_);
+    sigma0 = initial_stress_model->stress();
+    initial_stress_model->print(pcout.get_stream());
+
+    op       = std::make_unique<core::ElasticOperator>(offline,
                                                  material_,
-                                                 coupling.penalty_factor,
-                                                 coupling.points_per_edge);
-    exchange        = std::make_unique<core::GhostExchange>(offline.ghosts,
+                                                 damping_fraction);
+    boundary = std::make_unique<core::BoundaryConditions>(
+      offline, material_, boundary_types, boundary_penalty_factor);
+    exchange = std::make_unique<core::GhostExchange>(offline.ghosts,
                                                      mpi_communicator,
                                                      core::dofs_per_cell);
+    setup_interface_laws();
+    setup_source();
+    std::vector<const interfaces::InterfaceLaw *> law_pointers;
+    for (const auto &law : laws)
+      law_pointers.push_back(law.get());
     time_integrator = std::make_unique<core::TimeIntegrator>(offline,
                                                              *op,
+                                                             law_pointers,
+                                                             *boundary,
+                                                             source,
                                                              *exchange,
                                                              material_.density);
     setup_time_step();
-    set_initial_conditions();
 
     if (Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
       {
@@ -231,34 +72,94 @@ namespace fracas
       }
     MPI_Barrier(mpi_communicator);
     every_step_postprocessors.clear();
+    bool accounting = false;
     for (auto &p : postprocessors)
       {
         p->initialize(*this);
         if (p->needs_every_step())
           every_step_postprocessors.push_back(p.get());
+        accounting = accounting || p->needs_energy_accounting();
       }
+    time_integrator->set_accounting(accounting);
+    set_initial_conditions();
+  }
+
+  void
+  Simulator::setup_interface_laws()
+  {
+    for (unsigned int kind = 0; kind < laws.size(); ++kind)
+      {
+        interfaces::Setup setup;
+        setup.data            = &offline;
+        setup.material        = material_;
+        setup.points_per_edge = points_per_edge;
+        setup.initial_stress  = sigma0;
+        setup.batch           = {offline.interfaces.begin[kind],
+                                 offline.interfaces.begin[kind + 1]};
+        laws[kind]->initialize(setup);
+      }
+  }
+
+  void
+  Simulator::setup_source()
+  {
+    if (!source_parameters.enabled)
+      return;
+    // The point may sit on an edge between ranks: the cell of lowest global
+    // index takes it.
+    const std::uint64_t mine =
+      source.locate(offline, source_parameters.x, source_parameters.y);
+    const std::uint64_t best = Utilities::MPI::min(mine, mpi_communicator);
+    require(best != std::numeric_limits<std::uint64_t>::max(),
+            "Sources/Point force/x, y = (" +
+              format_number(source_parameters.x) + ", " +
+              format_number(source_parameters.y) +
+              ") m: the point is outside the mesh.");
+    source.active = (mine == best);
   }
 
   void
   Simulator::setup_time_step()
   {
-    const double omega2 =
-      Utilities::MPI::max(op->max_eigenvalue_bound(), mpi_communicator);
-    stable_dt = 2.0 / std::sqrt(omega2);
+    // omega_max^2 <= max element eigenvalue (the cells' blocks are disjoint)
+    // + a Gershgorin bound of the interface and boundary springs.
+    std::vector<double> row_sums(core::dofs_per_cell *
+                                   std::size_t(offline.cells.n_total()),
+                                 0.0);
+    for (const auto &law : laws)
+      law->add_stiffness_row_sums(time_integrator->nodal_mass(), row_sums);
+    boundary->add_stiffness_row_sums(time_integrator->nodal_mass(), row_sums);
+    const double coupling_bound =
+      *std::max_element(row_sums.begin(),
+                        row_sums.begin() +
+                          core::dofs_per_cell *
+                            std::size_t(offline.cells.n_owned));
+    const double element_bound = op->max_element_eigenvalue();
+    const double omega         = std::sqrt(
+      Utilities::MPI::max(element_bound + coupling_bound, mpi_communicator));
+    // Explicit damping: dt <= 2 / omega (sqrt(1 + xi^2) - xi), xi = rate / (2
+    // omega).
+    const double xi =
+      Utilities::MPI::max(op->max_damping_rate(), mpi_communicator) /
+      (2 * omega);
+    stable_dt = 2.0 / omega * (std::sqrt(1 + xi * xi) - xi);
     if (time_parameters.user_time_step > 0)
       {
         require(
           time_parameters.user_time_step <= stable_dt,
           "Time/Time step = " + format_number(time_parameters.user_time_step) +
             " s is above the stable bound " + format_number(stable_dt) +
-            " s (2 / omega_max of this mesh, material and coupling); choose at most that.");
+            " s (of this mesh, material, coupling and damping); choose at most that.");
         dt = time_parameters.user_time_step;
       }
     else
       dt = time_parameters.cfl_number * stable_dt;
     pcout << std::setprecision(6) << "Time step: dt = " << dt
-          << " s (stable bound " << stable_dt << " s), "
-          << std::ceil(time_parameters.end_time / dt) << " steps to "
+          << " s (stable bound " << stable_dt << " s; omega_max^2 <= "
+          << Utilities::MPI::max(element_bound, mpi_communicator) << " cells + "
+          << Utilities::MPI::max(coupling_bound, mpi_communicator)
+          << " couplings 1/s^2, damping ratio " << xi << "), "
+          << std::ceil(time_parameters.end_time / dt - 1e-6) << " steps to "
           << time_parameters.end_time << " s\n";
   }
 
@@ -278,7 +179,7 @@ namespace fracas
               v[6 * c + 2 * i + d] = initial_velocity.value(x, d);
             }
         }
-    time_integrator->initialize();
+    time_integrator->initialize(0.0);
   }
 
   void
@@ -345,6 +246,15 @@ namespace fracas
   void
   Simulator::output()
   {
+    // A diverging run ends with a message, never with NaN output.
+    double norm = 0;
+    for (std::size_t k = 0; k < core::dofs_per_cell * std::size_t(offline.cells.n_owned); ++k)
+      norm += std::abs(time_integrator->velocity()[k]);
+    if (!std::isfinite(Utilities::MPI::sum(norm, mpi_communicator)))
+      throw InputError("The solution diverged before t = " + format_number(current_time) +
+                       " s (step " + std::to_string(current_step) +
+                       "): the time step is above the stable limit or the coupling is not coercive "
+                       "(raise Interfaces/interior penalty/Penalty parameter, lower Time/CFL number).");
     TimerOutput::Scope scope(*timer, "output");
     statistics.begin_row(current_time, current_step);
     std::string line;
@@ -396,7 +306,7 @@ namespace fracas
       {
         {
           TimerOutput::Scope scope(*timer, "time steps");
-          time_integrator->step(dt);
+          time_integrator->step(current_time, dt);
         }
         current_time += dt;
         ++current_step;

@@ -7,14 +7,20 @@
 #include <deal.II/base/timer.h>
 
 #include <fracas/base/statistics.h>
+#include <fracas/core/boundary_conditions.h>
 #include <fracas/core/elastic_operator.h>
 #include <fracas/core/ghost_exchange.h>
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
+#include <fracas/core/point_source.h>
 #include <fracas/core/time_integrator.h>
+#include <fracas/initial_stress/interface.h>
+#include <fracas/interfaces/interface_law.h>
 #include <fracas/mesh/discretization.h>
 #include <fracas/postprocess/interface.h>
 
+#include <array>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,17 +36,16 @@ namespace fracas
     double output_interval = 0.1; ///< [s]
   };
 
-  /// Parameters of the coupling of intact interfaces.
-  struct CouplingParameters
+  /// The point force of the Sources section.
+  struct SourceParameters
   {
-    std::string  coupling        = "penalty";
-    double       penalty_factor  = 100; ///< k = factor * E / h
-    unsigned int points_per_edge = 2;
+    bool   enabled = false;
+    double x = 0, y = 0;
   };
 
   /**
-   * Owns the discretization, the offline data, the operator, the time
-   * integrator and the postprocessors, and runs the time loop.
+   * Owns the discretization, the offline data, the operator, the interface
+   * laws, the time integrator and the postprocessors, and runs the time loop.
    */
   class Simulator
   {
@@ -74,6 +79,11 @@ namespace fracas
     time_step() const
     {
       return dt;
+    }
+    double
+    stable_time_step() const
+    {
+      return stable_dt;
     }
     MPI_Comm
     communicator() const
@@ -110,6 +120,11 @@ namespace fracas
     {
       return *time_integrator;
     }
+    const std::array<double, 3> &
+    initial_stress() const
+    {
+      return sigma0;
+    }
     dealii::ConditionalOStream &
     log() const
     {
@@ -122,23 +137,41 @@ namespace fracas
     void
     setup();
     void
+    setup_interface_laws();
+    void
     setup_time_step();
     void
     set_initial_conditions();
+    void
+    setup_source();
     void
     print_offline_summary() const;
     void
     output();
 
-    MPI_Comm                                             mpi_communicator;
-    mutable dealii::ConditionalOStream                   pcout;
-    std::unique_ptr<mesh::Discretization>                discretization_;
-    core::OfflineData                                    offline;
-    core::Material                                       material_;
-    TimeParameters                                       time_parameters;
-    CouplingParameters                                   coupling;
-    std::string                                          output_dir;
+    MPI_Comm                              mpi_communicator;
+    mutable dealii::ConditionalOStream    pcout;
+    std::unique_ptr<mesh::Discretization> discretization_;
+    core::OfflineData                     offline;
+    core::Material                        material_;
+    TimeParameters                        time_parameters;
+    std::string                           output_dir;
+
+    // Interfaces: the coupling of intact interfaces, one law per kind.
+    std::string                                            coupling_name;
+    unsigned int                                           points_per_edge = 2;
+    std::vector<std::unique_ptr<interfaces::InterfaceLaw>> laws;
+
+    std::map<unsigned, core::BoundaryType>     boundary_types;
+    double                                     boundary_penalty_factor = 100;
+    double                                     damping_fraction        = 0;
+    std::unique_ptr<initial_stress::Interface> initial_stress_model;
+    std::array<double, 3>                      sigma0 = {{0, 0, 0}};
+    SourceParameters                           source_parameters;
+    core::PointSource                          source;
+
     std::unique_ptr<core::ElasticOperator>               op;
+    std::unique_ptr<core::BoundaryConditions>            boundary;
     std::unique_ptr<core::GhostExchange>                 exchange;
     std::unique_ptr<core::TimeIntegrator>                time_integrator;
     dealii::Functions::ParsedFunction<2>                 initial_displacement;

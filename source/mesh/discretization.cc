@@ -275,8 +275,7 @@ namespace fracas::mesh
       Utilities::MPI::broadcast(mpi_communicator, partition_faces, 0);
 
     tria->create_triangulation(description);
-    const double expected =
-      (source == "file") ? 0.0 : rectangle.fault_length;
+    const double expected = (source == "file") ? 0.0 : rectangle.fault_length;
     if (Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
       log << format_report(mesh_report, expected) << std::flush;
   }

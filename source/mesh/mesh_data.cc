@@ -170,11 +170,12 @@ namespace fracas::mesh
         out << std::setprecision(3) << "Mesh check: ";
         if (expected_fault_length > 0)
           out << "fault length relative error = "
-              << std::abs(r.fault_length - expected_fault_length) / expected_fault_length;
+              << std::abs(r.fault_length - expected_fault_length) /
+                   expected_fault_length;
         else
           out << "fault length = " << r.fault_length << " m";
-        out << ", fault edges seen from two cells = " << r.fault_edges_two_sided << " of "
-            << r.n_fault_edges << "\n";
+        out << ", fault edges seen from two cells = " << r.fault_edges_two_sided
+            << " of " << r.n_fault_edges << "\n";
       }
     if (r.n_s0_edges > 0)
       out << "Mesh check: S_0 closed = " << (r.s0_closed ? "yes" : "no")

@@ -5,15 +5,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace fracas::postprocess
 {
   /**
-   * The discrete energies of the whole domain at each output step: kinetic,
-   * strain (of the displacement change) and the energy stored in the
-   * interface springs; and the largest nodal speed. Costs one pass over the
-   * cells per output step.
+   * The discrete energy of the whole domain at each output step and its
+   * balance: kinetic + strain (of the change) + stored in interfaces and
+   * boundary springs, against what the damping dissipated, the dashpots
+   * absorbed and the source put in since t = 0. Asks the integrator to sum
+   * those (otherwise not summed).
    */
   class Energy : public Interface
   {
@@ -22,41 +24,71 @@ namespace fracas::postprocess
     declare_parameters(dealii::ParameterHandler &)
     {}
 
+    bool
+    needs_energy_accounting() const override
+    {
+      return true;
+    }
+
     std::string
     execute(const Simulator &simulator, Statistics &statistics) override
     {
       const MPI_Comm comm = simulator.communicator();
-      const double   kinetic =
-        dealii::Utilities::MPI::sum(simulator.integrator().kinetic_energy(),
-                                    comm);
-      const auto  &u      = simulator.integrator().displacement();
-      const double strain = dealii::Utilities::MPI::sum(
-        simulator.elastic_operator().cell_strain_energy(u), comm);
-      const double interface = dealii::Utilities::MPI::sum(
-        simulator.elastic_operator().interface_energy(u), comm);
-      const auto       &v         = simulator.integrator().velocity();
-      double            max_speed = 0;
-      const std::size_t n_nodes =
-        3 * std::size_t(simulator.offline_data().cells.n_owned);
-      for (std::size_t k = 0; k < n_nodes; ++k)
-        max_speed = std::max(max_speed, std::hypot(v[2 * k], v[2 * k + 1]));
-      max_speed = dealii::Utilities::MPI::max(max_speed, comm);
+      const auto    &ti   = simulator.integrator();
+      const auto     sum  = [comm](double value) {
+        return dealii::Utilities::MPI::sum(value, comm);
+      };
+      const double kinetic = sum(ti.kinetic_energy());
+      const double strain  = sum(
+        simulator.elastic_operator().strain_energy(ti.displacement().data()));
+      const double interface = sum(ti.stored_interface_energy());
+      const double viscous   = sum(ti.energy_account().viscous);
+      const double absorbed  = sum(ti.energy_account().absorbed);
+      const double source    = sum(ti.energy_account().source_work);
+      const double total     = kinetic + strain + interface;
+      if (simulator.step_number() == 0)
+        initial_total = total;
+      const double residual =
+        total + viscous + absorbed - source - initial_total;
+      const double scale = std::max({initial_total, source, 1e-300});
 
       statistics.add("kinetic_energy", kinetic);
       statistics.add("strain_energy", strain);
       statistics.add("interface_energy", interface);
-      statistics.add("total_energy", kinetic + strain + interface);
-      statistics.add("max_speed", max_speed);
+      statistics.add("total_energy", total);
+      statistics.add("viscous_dissipation", viscous);
+      statistics.add("absorbed_energy", absorbed);
+      statistics.add("source_work", source);
+      statistics.add("energy_balance_residual", residual / scale);
+      statistics.add("max_speed", max_speed(simulator));
       std::ostringstream line;
       line.precision(6);
-      line << "E = " << kinetic + strain + interface << " J/m, max |v| = "
-           << max_speed << " m/s";
+      line << "E = " << total << " J/m, balance residual "
+           << std::setprecision(3) << residual / scale;
       return line.str();
     }
+
+  private:
+    static double
+    max_speed(const Simulator &simulator)
+    {
+      const auto       &v = simulator.integrator().velocity();
+      const std::size_t n_nodes =
+        3 * std::size_t(simulator.offline_data().cells.n_owned);
+      double result = 0;
+      for (std::size_t k = 0; k < n_nodes; ++k)
+        result = std::max(result, std::hypot(v[2 * k], v[2 * k + 1]));
+      return dealii::Utilities::MPI::max(result, simulator.communicator());
+    }
+
+    double initial_total = 0;
   };
+
   FRACAS_REGISTER_POSTPROCESSOR(
     Energy,
     "energy",
-    "Columns kinetic_energy, strain_energy, interface_energy, total_energy "
-    "[J/m] and max_speed [m/s] of the whole domain at each output step.")
+    "Columns kinetic_energy, strain_energy, interface_energy, total_energy, "
+    "viscous_dissipation, absorbed_energy, source_work [J/m], "
+    "energy_balance_residual (relative to the initial energy or the source "
+    "work) and max_speed [m/s], for the whole domain at each output step.")
 } // namespace fracas::postprocess

@@ -4,75 +4,70 @@
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace fracas::core
 {
-  /// Gauss points on an edge: positions s in [0, 1] from end a, and weights
-  /// (sum 1).
-  struct EdgeQuadrature
-  {
-    unsigned int n    = 2;
-    double       s[2] = {0.5 - 0.5 / 1.7320508075688772,
-                         0.5 + 0.5 / 1.7320508075688772};
-    double       w[2] = {0.5, 0.5};
-
-    explicit EdgeQuadrature(unsigned int points_per_edge = 2);
-  };
-
   /**
-   * Internal forces of the constant-strain triangles, f = -A sigma . grad N,
-   * plane strain, and the penalty coupling of the intact interfaces,
-   * traction = k [u] with k = penalty factor * E / h. All loops run over the
-   * flat arrays of OfflineData; no deal.II in here.
+   * The constant-strain triangles: internal forces f_i = -A sigma . grad N_i
+   * (plane strain, small strain) and Munjiza's viscous damping, a viscous
+   * stress eta * sym(grad v) with eta = fraction * 2 h sqrt(E rho) per cell.
+   * Loops over the flat arrays of OfflineData; no deal.II in here.
    */
   class ElasticOperator
   {
   public:
+    /// @p damping_fraction: eta / eta_crit (0: no damping, and no cost).
     ElasticOperator(const OfflineData &data,
                     const Material    &material,
-                    double             penalty_factor,
-                    unsigned int       points_per_edge);
+                    double             damping_fraction);
 
-    /// force = internal force of the cells and interfaces at displacement u (6
-    /// per cell).
-    void
-    apply(const std::vector<double> &u, std::vector<double> &force) const;
-
-    /// Cell forces only, added to force.
-    void
-    add_cell_forces(const double *u, double *force) const;
-
-    /// Interface forces of interfaces [begin, end), added to force.
-    void
-    add_interface_forces(const double *u,
-                         double       *force,
-                         std::uint32_t begin,
-                         std::uint32_t end) const;
-
-    /// Strain energy of the owned cells, 1/2 eps : C : eps A [J/m].
+    /**
+     * Sets force (owned cells only, overwritten) to the cell forces at
+     * displacement u and, for the damping, velocity v. Returns the energy
+     * dissipated by the damping over a step dt, dt A eta eps_dot : eps_dot, if
+     * @p account is set (else 0).
+     */
     double
-    cell_strain_energy(const std::vector<double> &u) const;
+    set_cell_forces(const double *u,
+                    const double *v,
+                    double       *force,
+                    double        dt,
+                    bool          account) const;
 
-    /// Energy stored in the penalty springs of interfaces owned here (minus
-    /// side owned) [J/m].
-    double
-    interface_energy(const std::vector<double> &u) const;
-
-    /// Upper bound of omega^2 of the lumped system (element-by-element +
-    /// Gershgorin) [1/s^2].
-    double
-    max_eigenvalue_bound() const;
-
-    /// Stress (xx, yy, xy) of cell c [Pa].
+    /// Stress (xx, yy, xy) of cell c from its 6 displacements u_cell [Pa].
     void
     cell_stress(const double *u_cell, std::uint32_t c, double stress[3]) const;
 
+    /// Strain energy of the owned cells, 1/2 eps : C : eps A [J/m].
+    double
+    strain_energy(const double *u) const;
+
+    /// max over owned cells of the largest eigenvalue of M_e^-1 K_e [1/s^2].
+    double
+    max_element_eigenvalue() const;
+
+    /// max over owned cells of the largest eigenvalue of M_e^-1 C_e (damping)
+    /// [1/s].
+    double
+    max_damping_rate() const;
+
+    bool
+    has_damping() const
+    {
+      return !viscosity.empty();
+    }
+
   private:
+    template <bool damped, bool account>
+    double
+    cell_loop(const double *u, const double *v, double *force, double dt) const;
+
     const OfflineData &data;
-    double             density, lambda, mu, youngs;
-    double             penalty_factor;
-    EdgeQuadrature     quadrature;
+    double             density, lambda, mu;
+    std::vector<double>
+      viscosity; ///< eta per owned cell [Pa s]; empty without damping
   };
 } // namespace fracas::core
 

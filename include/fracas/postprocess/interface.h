@@ -49,6 +49,14 @@ namespace fracas::postprocess
       return false;
     }
 
+    /// True if the time integrator must sum the dissipated and absorbed
+    /// energies.
+    virtual bool
+    needs_energy_accounting() const
+    {
+      return false;
+    }
+
     virtual void
     after_step(const Simulator &simulator)
     {

@@ -1,0 +1,55 @@
+#ifndef fracas_initial_stress_interface_h
+#define fracas_initial_stress_interface_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <fracas/base/plugin_registry.h>
+#include <fracas/core/material.h>
+
+#include <array>
+#include <ostream>
+
+namespace fracas::initial_stress
+{
+  /**
+   * The initial stress sigma0: uniform and self-equilibrated, so the
+   * solution is the change from it (initial strain zero). The laws that need
+   * total tractions add sigma0 . n.
+   */
+  class Interface
+  {
+  public:
+    virtual ~Interface() = default;
+
+    virtual void
+    parse_parameters(dealii::ParameterHandler &prm)
+    {
+      (void)prm;
+    }
+
+    /// Called once with the medium; may derive quantities from it.
+    virtual void
+    initialize(const core::Material &material)
+    {
+      (void)material;
+    }
+
+    /// sigma0 (xx, yy, xy) [Pa], tension positive.
+    virtual std::array<double, 3>
+    stress() const = 0;
+
+    /// Prints sigma0 and what the model derives from it.
+    virtual void
+    print(std::ostream &out) const;
+  };
+
+  using Registry = PluginRegistry<Interface>;
+} // namespace fracas::initial_stress
+
+#define FRACAS_REGISTER_INITIAL_STRESS(Class, name, description) \
+  FRACAS_REGISTER_PLUGIN(::fracas::initial_stress::Interface,    \
+                         Class,                                  \
+                         name,                                   \
+                         description)
+
+#endif

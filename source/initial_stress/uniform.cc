@@ -1,0 +1,65 @@
+#include <deal.II/base/parameter_handler.h>
+
+#include <fracas/initial_stress/interface.h>
+
+#include <cmath>
+#include <iomanip>
+
+namespace fracas::initial_stress
+{
+  void
+  Interface::print(std::ostream &out) const
+  {
+    const auto   s      = stress();
+    const double center = 0.5 * (s[0] + s[1]);
+    const double radius = std::hypot(0.5 * (s[0] - s[1]), s[2]);
+    out << std::setprecision(6) << "Initial stress: sigma_xx0 = " << s[0] / 1e6
+        << " MPa, sigma_yy0 = " << s[1] / 1e6
+        << " MPa, sigma_xy0 = " << s[2] / 1e6
+        << " MPa; principal sigma_1 = " << (center - radius) / 1e6
+        << " MPa, sigma_2 = " << (center + radius) / 1e6 << " MPa\n";
+  }
+
+  /// A given uniform tensor.
+  class Uniform : public Interface
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.declare_entry("sigma_xx",
+                        "0",
+                        dealii::Patterns::Double(),
+                        "sigma_xx0 [Pa], tension positive.");
+      prm.declare_entry("sigma_yy",
+                        "0",
+                        dealii::Patterns::Double(),
+                        "sigma_yy0 [Pa], tension positive.");
+      prm.declare_entry("sigma_xy",
+                        "0",
+                        dealii::Patterns::Double(),
+                        "sigma_xy0 [Pa].");
+    }
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm) override
+    {
+      sigma = {prm.get_double("sigma_xx"),
+               prm.get_double("sigma_yy"),
+               prm.get_double("sigma_xy")};
+    }
+
+    std::array<double, 3>
+    stress() const override
+    {
+      return sigma;
+    }
+
+  private:
+    std::array<double, 3> sigma = {0, 0, 0};
+  };
+
+  FRACAS_REGISTER_INITIAL_STRESS(Uniform,
+                                 "uniform",
+                                 "A uniform sigma0 given by its components.")
+} // namespace fracas::initial_stress

@@ -1,0 +1,360 @@
+// The couplings of intact interfaces: the FDEM penalty joint and the
+// symmetric interior penalty (SIPG) coupling of discontinuous Galerkin
+// methods. Both are linear and stateless: no history is kept for an
+// interface that cannot break.
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <fracas/core/edge_quadrature.h>
+#include <fracas/interfaces/registry.h>
+
+#include <cmath>
+
+namespace fracas::interfaces
+{
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+
+  namespace
+  {
+    /**
+     * Forces of the spring traction t = k [u] along the edge, k L given per
+     * interface: integrated with the edge quadrature on the linear jump.
+     * Returns the stored energy 1/2 int k |jump|^2 if asked.
+     */
+    inline void
+    add_spring_forces(const core::EdgeQuadrature &q,
+                      const double                k_length,
+                      const std::uint8_t         *nodes,
+                      const double               *um,
+                      const double               *up,
+                      double                     *fm,
+                      double                     *fp)
+    {
+      const unsigned int ma = 2 * nodes[0], mb = 2 * nodes[1];
+      const unsigned int pa = 2 * nodes[2], pb = 2 * nodes[3];
+      for (unsigned int d = 0; d < 2; ++d)
+        {
+          const double ja = up[pa + d] - um[ma + d];
+          const double jb = up[pb + d] - um[mb + d];
+          double       fa = 0, fb = 0;
+          for (unsigned int k = 0; k < q.n; ++k)
+            {
+              const double t =
+                q.w[k] * k_length * ((1 - q.s[k]) * ja + q.s[k] * jb);
+              fa += (1 - q.s[k]) * t;
+              fb += q.s[k] * t;
+            }
+          fm[ma + d] += fa;
+          fm[mb + d] += fb;
+          fp[pa + d] -= fa;
+          fp[pb + d] -= fb;
+        }
+    }
+
+    inline double
+    spring_energy(const core::EdgeQuadrature &q,
+                  const double                k_length,
+                  const std::uint8_t         *nodes,
+                  const double               *um,
+                  const double               *up)
+    {
+      double energy = 0;
+      for (unsigned int d = 0; d < 2; ++d)
+        {
+          const double ja = up[2 * nodes[2] + d] - um[2 * nodes[0] + d];
+          const double jb = up[2 * nodes[3] + d] - um[2 * nodes[1] + d];
+          for (unsigned int k = 0; k < q.n; ++k)
+            {
+              const double j = (1 - q.s[k]) * ja + q.s[k] * jb;
+              energy += 0.5 * q.w[k] * k_length * j * j;
+            }
+        }
+      return energy;
+    }
+
+    /// k L = factor * E / h * L of every interface of the batch.
+    std::vector<double>
+    spring_constants(const Setup &setup, const double factor)
+    {
+      const double        youngs = setup.material.youngs_modulus();
+      std::vector<double> k_length;
+      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+        k_length.push_back(factor * youngs / setup.data->interfaces.size[i] *
+                           setup.data->interfaces.length[i]);
+      return k_length;
+    }
+  } // namespace
+
+
+  /// The FDEM joint: traction = k [u], k = factor * E / h.
+  class Penalty : public InterfaceLaw
+  {
+  private:
+    auto
+    kernel() const
+    {
+      return [this,
+              nodes = setup.data->interfaces.nodes.data(),
+              begin = setup.batch.begin](std::uint32_t i,
+                                         const double *um,
+                                         const double *up,
+                                         double       *fm,
+                                         double       *fp) {
+        add_spring_forces(quadrature,
+                          k_length[i - begin],
+                          nodes + 4 * std::size_t(i),
+                          um,
+                          up,
+                          fm,
+                          fp);
+      };
+    }
+
+  public:
+    static void
+    declare_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry(
+        "Penalty factor",
+        "100",
+        Patterns::Double(1e-6, 1e8),
+        "k h / E of the penalty joint [-]: traction = k [u], k = factor * E / h, "
+        "h the smaller shortest altitude of the two cells. Its compliance h / "
+        "(factor E) per interface is an artificial softening of the medium.");
+    }
+
+    void
+    parse_parameters(ParameterHandler &prm) override
+    {
+      factor = prm.get_double("Penalty factor");
+    }
+
+    void
+    initialize(const Setup &s) override
+    {
+      InterfaceLaw::initialize(s);
+      quadrature = core::EdgeQuadrature(s.points_per_edge);
+      k_length   = spring_constants(s, factor);
+    }
+
+    void
+    add_forces(const double *u, double *force) const override
+    {
+      for_each_interface(*setup.data, setup.batch, u, force, kernel());
+    }
+
+    double
+    stored_energy(const double *u) const override
+    {
+      const core::Interfaces &in     = setup.data->interfaces;
+      double                  energy = 0;
+      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+        if (in.owned[i] & 1)
+          energy += spring_energy(quadrature,
+                                  k_length[i - setup.batch.begin],
+                                  &in.nodes[4 * std::size_t(i)],
+                                  u + 6 * std::size_t(in.cell_minus[i]),
+                                  u + 6 * std::size_t(in.cell_plus[i]));
+      return energy;
+    }
+
+    void
+    add_stiffness_row_sums(const std::vector<double> &mass,
+                           std::vector<double>       &row_sums) const override
+    {
+      add_probed_row_sums(*setup.data, setup.batch, mass, row_sums, kernel());
+    }
+
+  private:
+
+    double               factor = 100;
+    core::EdgeQuadrature quadrature;
+    std::vector<double>  k_length;
+  };
+
+
+  /**
+   * Symmetric interior penalty (SIPG): the average traction {sigma} n of the
+   * two cells, the symmetry term and a penalty beta E / h. Consistent: no
+   * artificial compliance, the exact solution satisfies it.
+   */
+  class InteriorPenalty : public InterfaceLaw
+  {
+  private:
+    auto
+    kernel() const
+    {
+      return [this](std::uint32_t i,
+                    const double *um,
+                    const double *up,
+                    double       *fm,
+                    double       *fp) {
+        const core::Interfaces &in          = setup.data->interfaces;
+        const std::uint8_t     *nodes       = &in.nodes[4 * std::size_t(i)];
+        const double            half_length = 0.5 * in.length[i];
+        const double            nx          = in.normal[2 * std::size_t(i)],
+                     ny                     = in.normal[2 * std::size_t(i) + 1];
+
+        // Consistency: the minus side is pulled by the average traction.
+        double t[2];
+        average_traction(i, um, up, t);
+        // Symmetry: S = C : sym(J (x) n), J = int (u_minus - u_plus) ds.
+        double J[2];
+        for (unsigned int d = 0; d < 2; ++d)
+          {
+            J[d] = -half_length * (up[2 * nodes[2] + d] - um[2 * nodes[0] + d] +
+                                   up[2 * nodes[3] + d] - um[2 * nodes[1] + d]);
+            fm[2 * nodes[0] + d] += half_length * t[d];
+            fm[2 * nodes[1] + d] += half_length * t[d];
+            fp[2 * nodes[2] + d] -= half_length * t[d];
+            fp[2 * nodes[3] + d] -= half_length * t[d];
+          }
+        const double exx = J[0] * nx, eyy = J[1] * ny,
+                     exy  = 0.5 * (J[0] * ny + J[1] * nx);
+        const double S[3] = {lambda * (exx + eyy) + 2 * mu * exx,
+                             lambda * (exx + eyy) + 2 * mu * eyy,
+                             2 * mu * exy};
+        add_symmetry_forces(in.cell_minus[i], S, fm);
+        add_symmetry_forces(in.cell_plus[i], S, fp);
+
+        add_spring_forces(
+          quadrature, k_length[i - setup.batch.begin], nodes, um, up, fm, fp);
+      };
+    }
+
+  public:
+    static void
+    declare_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry(
+        "Penalty parameter",
+        "4",
+        Patterns::Double(1e-3, 1e6),
+        "beta of the SIPG penalty beta * E / h [-]; it must be large enough for "
+        "coercivity (a too small beta shows as a growing total energy).");
+    }
+
+    void
+    parse_parameters(ParameterHandler &prm) override
+    {
+      beta = prm.get_double("Penalty parameter");
+    }
+
+    void
+    initialize(const Setup &s) override
+    {
+      InterfaceLaw::initialize(s);
+      quadrature = core::EdgeQuadrature(s.points_per_edge);
+      k_length   = spring_constants(s, beta);
+      lambda     = s.material.lambda();
+      mu         = s.material.mu();
+    }
+
+    void
+    add_forces(const double *u, double *force) const override
+    {
+      for_each_interface(*setup.data, setup.batch, u, force, kernel());
+    }
+
+    double
+    stored_energy(const double *u) const override
+    {
+      const core::Interfaces &in     = setup.data->interfaces;
+      double                  energy = 0;
+      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+        if (in.owned[i] & 1)
+          {
+            const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
+            const double       *um    = u + 6 * std::size_t(in.cell_minus[i]);
+            const double       *up    = u + 6 * std::size_t(in.cell_plus[i]);
+            double              t[2];
+            average_traction(i, um, up, t);
+            const double half_length = 0.5 * in.length[i];
+            for (unsigned int d = 0; d < 2; ++d)
+              {
+                const double ja = up[2 * nodes[2] + d] - um[2 * nodes[0] + d];
+                const double jb = up[2 * nodes[3] + d] - um[2 * nodes[1] + d];
+                energy += half_length * t[d] * (ja + jb);
+              }
+            energy += spring_energy(
+              quadrature, k_length[i - setup.batch.begin], nodes, um, up);
+          }
+      return energy;
+    }
+
+    void
+    add_stiffness_row_sums(const std::vector<double> &mass,
+                           std::vector<double>       &row_sums) const override
+    {
+      add_probed_row_sums(*setup.data, setup.batch, mass, row_sums, kernel());
+    }
+
+  private:
+    /// Stress (xx, yy, xy) of a cell from its 6 displacements.
+    void
+    stress(const std::uint32_t cell, const double *u, double s[3]) const
+    {
+      const double *gx  = &setup.data->cells.gradient[6 * std::size_t(cell)];
+      const double *gy  = gx + 3;
+      const double  exx = gx[0] * u[0] + gx[1] * u[2] + gx[2] * u[4];
+      const double  eyy = gy[0] * u[1] + gy[1] * u[3] + gy[2] * u[5];
+      const double  gxy = gy[0] * u[0] + gy[1] * u[2] + gy[2] * u[4] +
+                         gx[0] * u[1] + gx[1] * u[3] + gx[2] * u[5];
+      s[0] = lambda * (exx + eyy) + 2 * mu * exx;
+      s[1] = lambda * (exx + eyy) + 2 * mu * eyy;
+      s[2] = mu * gxy;
+    }
+
+    /// {sigma} n of interface i.
+    void
+    average_traction(const std::uint32_t i,
+                     const double       *um,
+                     const double       *up,
+                     double              t[2]) const
+    {
+      const core::Interfaces &in = setup.data->interfaces;
+      double                  sm[3], sp[3];
+      stress(in.cell_minus[i], um, sm);
+      stress(in.cell_plus[i], up, sp);
+      const double nx = in.normal[2 * std::size_t(i)],
+                   ny = in.normal[2 * std::size_t(i) + 1];
+      t[0]            = 0.5 * ((sm[0] + sp[0]) * nx + (sm[2] + sp[2]) * ny);
+      t[1]            = 0.5 * ((sm[2] + sp[2]) * nx + (sm[1] + sp[1]) * ny);
+    }
+
+    /// Adds 1/2 S . grad N_i to the three nodes of a cell.
+    void
+    add_symmetry_forces(const std::uint32_t cell,
+                        const double        S[3],
+                        double             *f) const
+    {
+      const double *gx = &setup.data->cells.gradient[6 * std::size_t(cell)];
+      const double *gy = gx + 3;
+      for (unsigned int k = 0; k < 3; ++k)
+        {
+          f[2 * k] += 0.5 * (S[0] * gx[k] + S[2] * gy[k]);
+          f[2 * k + 1] += 0.5 * (S[2] * gx[k] + S[1] * gy[k]);
+        }
+    }
+
+
+    double               beta   = 4;
+    double               lambda = 0, mu = 0;
+    core::EdgeQuadrature quadrature;
+    std::vector<double>  k_length;
+  };
+
+
+  FRACAS_REGISTER_INTERFACE_LAW(
+    Penalty,
+    "penalty",
+    "The FDEM joint (as in HOSS): traction = k [u], k = Penalty factor * E / h. "
+    "Cheap; its compliance softens the medium by about 1/factor.")
+  FRACAS_REGISTER_INTERFACE_LAW(
+    InteriorPenalty,
+    "interior penalty",
+    "Symmetric interior penalty DG coupling: average traction, symmetry term "
+    "and penalty beta * E / h. Consistent (no artificial compliance), as used "
+    "by hybrid DG/cohesive methods before an interface breaks.")
+} // namespace fracas::interfaces
