@@ -29,9 +29,8 @@ namespace fracas::interfaces
     const core::OfflineData *data = nullptr;
     core::Material           material;
     unsigned int             points_per_edge = 2;
-    std::array<double, 3>    initial_stress  = {0,
-                                                0,
-                                                0}}; ///< sigma0 (xx, yy, xy) [Pa]
+    /// sigma0 (xx, yy, xy) [Pa]
+    std::array<double, 3> initial_stress = {{0, 0, 0}};
     Batch                    batch;
   };
 
