@@ -2,6 +2,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <fracas/base/input_error.h>
+#include <fracas/base/mpi_tools.h>
 #include <fracas/base/parameters.h>
 #include <fracas/core/offline_data_builder.h>
 #include <fracas/simulator.h>
@@ -41,7 +42,8 @@ namespace fracas
     print_offline_summary();
     initial_stress_model->initialize(material_);
     sigma0 = initial_stress_model->stress();
-    initial_stress_model->print(pcout.get_stream());
+    if (pcout.is_active())
+      initial_stress_model->print(pcout.get_stream());
 
     op       = std::make_unique<core::ElasticOperator>(offline,
                                                  material_,
@@ -109,7 +111,7 @@ namespace fracas
     // index takes it.
     const std::uint64_t mine =
       source.locate(offline, source_parameters.x, source_parameters.y);
-    const std::uint64_t best = Utilities::MPI::min(mine, mpi_communicator);
+    const std::uint64_t best = min_over_ranks(mine, mpi_communicator);
     require(best != std::numeric_limits<std::uint64_t>::max(),
             "Sources/Point force/x, y = (" +
               format_number(source_parameters.x) + ", " +
@@ -246,14 +248,17 @@ namespace fracas
   void
   Simulator::output()
   {
-    // A diverging run ends with a message, never with NaN output.
-    double norm = 0;
+    // A diverging run ends with a message, never with NaN output: a particle
+    // speed above c_p means strains of order one, far outside small strain.
+    double largest = 0;
     for (std::size_t k = 0; k < core::dofs_per_cell * std::size_t(offline.cells.n_owned); ++k)
-      norm += std::abs(time_integrator->velocity()[k]);
-    if (!std::isfinite(Utilities::MPI::sum(norm, mpi_communicator)))
+      largest = std::max(largest, std::abs(time_integrator->velocity()[k]));
+    largest = Utilities::MPI::max(largest, mpi_communicator);
+    if (!(largest < material_.c_p))
       throw InputError("The solution diverged before t = " + format_number(current_time) +
                        " s (step " + std::to_string(current_step) +
-                       "): the time step is above the stable limit or the coupling is not coercive "
+                       "), with a particle speed of " + format_number(largest) +
+                       " m/s: the time step is above the stable limit or the coupling is not coercive "
                        "(raise Interfaces/interior penalty/Penalty parameter, lower Time/CFL number).");
     TimerOutput::Scope scope(*timer, "output");
     statistics.begin_row(current_time, current_step);

@@ -198,6 +198,92 @@ def topology_differs(args, commands):
     check(cells[0] != cells[1], "the two meshes differ in cell count")
 
 
+def last_row(directory):
+    with open(os.path.join(directory, "statistics.csv")) as f:
+        return list(csv.DictReader(f))[-1]
+
+
+def convergence(args, command):
+    """Runs COMMAND at each element size; checks speed, order and the errors."""
+    sizes = [float(h) for h in args.sizes.split(",")]
+    rows = []
+    for h in sizes:
+        out = f"{args.dir}-h{h:g}"
+        run(command + ["--set", f"Mesh/Rectangle/Fault element size={h}",
+                       "--set", f"Mesh/Rectangle/Far element size={h}", "--output", out])
+        rows.append(last_row(out))
+    errors = [float(r["relative_l2_error"]) for r in rows]
+    speeds = [float(r["centroid_x"]) / float(r["time"]) for r in rows]
+    print("h [m]      relative L2 error   pulse speed [m/s]   speed error")
+    for h, e, c in zip(sizes, errors, speeds):
+        print(f"{h:<10g} {e:<19.6g} {c:<19.6g} {abs(c - args.speed) / args.speed:.3%}")
+    orders = [math.log(errors[i] / errors[i + 1]) / math.log(sizes[i] / sizes[i + 1])
+              for i in range(len(sizes) - 1)]
+    print("convergence order: " + ", ".join(f"{o:.3f}" for o in orders))
+    speed_error = abs(speeds[-1] - args.speed) / args.speed
+    check(speed_error <= args.max_speed_error,
+          f"finest pulse speed {speeds[-1]:.2f} m/s within {args.max_speed_error:.2%} of {args.speed} m/s "
+          f"({speed_error:.3%})")
+    order = orders[0] if args.order_pair == "first" else orders[-1]
+    check(order >= args.min_order, f"order of the {args.order_pair} pair {order:.3f} >= {args.min_order}")
+    if args.expected_errors:
+        for e, want in zip(errors, [float(x) for x in args.expected_errors.split(",")]):
+            check(abs(e - want) <= args.rtol * want, f"error {e:.6g} = stored {want:.6g} (rtol {args.rtol})")
+
+
+def same_csv(args):
+    """Two CSV files of the same shape agree to rtol (relative to each column's largest value)."""
+    tables = []
+    for name in args.dirs:
+        with open(name) as f:
+            tables.append([r for r in csv.reader(f)])
+    check(len(tables[0]) == len(tables[1]) and len(tables[0]) > 2, f"same number of rows ({len(tables[0])})")
+    header, a, b = tables[0][0], tables[0][1:], tables[1][1:]
+    worst = 0.0
+    for column in range(len(header)):
+        x = [float(r[column]) for r in a]
+        y = [float(r[column]) for r in b]
+        scale = max(max(abs(v) for v in x), 1e-300)
+        worst = max(worst, max(abs(p - q) for p, q in zip(x, y)) / scale)
+    check(worst <= args.rtol, f"all columns agree to {args.rtol} of their largest value (worst {worst:.3g})")
+
+
+def energy_drift(args):
+    """total_energy of statistics.csv: drift below rtol, no growing trend."""
+    with open(os.path.join(args.dirs[0], "statistics.csv")) as f:
+        rows = list(csv.DictReader(f))
+    steps = [float(r["step"]) for r in rows]
+    energy = [float(r["total_energy"]) for r in rows]
+    e0 = energy[0]
+    drift = max(abs(e - e0) for e in energy) / e0
+    n = len(energy)
+    mean_s, mean_e = sum(steps) / n, sum(energy) / n
+    slope = sum((s - mean_s) * (e - mean_e) for s, e in zip(steps, energy)) / sum((s - mean_s) ** 2 for s in steps)
+    trend = slope * (steps[-1] - steps[0]) / e0
+    half = n // 2
+    first = max(abs(e - e0) for e in energy[:half]) / e0
+    second = max(abs(e - e0) for e in energy[half:]) / e0
+    print(f"{int(steps[-1])} steps: max relative drift {drift:.3g}, linear trend over the run {trend:.3g}, "
+          f"max deviation first half {first:.3g}, second half {second:.3g}")
+    check(steps[-1] >= args.steps, f"ran {int(steps[-1])} >= {args.steps} steps")
+    check(drift < args.rtol, f"energy drift {drift:.3g} < {args.rtol}")
+    check(abs(trend) < 0.1 * args.rtol, f"no growing trend (linear trend {trend:.3g} < {0.1 * args.rtol})")
+
+
+def column_bound(args):
+    """The last (or max) value of a statistics column is below a bound."""
+    with open(os.path.join(args.dirs[0], "statistics.csv")) as f:
+        rows = list(csv.DictReader(f))
+    values = [float(r[args.columns]) for r in rows]
+    value = max(values) if args.use_max else values[-1]
+    reference = float(rows[0][args.reference]) if args.reference else 1.0
+    if args.reference_max:
+        reference = max(float(r[args.reference]) for r in rows)
+    ratio = value / reference
+    check(math.isfinite(ratio) and ratio <= args.rtol,
+          f"{'max' if args.use_max else 'final'} {args.columns} / {args.reference or '1'} = {ratio:.4g} <= {args.rtol}")
+
+
 def same_statistics(args):
     tables = []
     for d in args.dirs:
@@ -241,6 +327,15 @@ def main():
     parser.add_argument("--ranks", type=int, default=1)
     parser.add_argument("--columns")
     parser.add_argument("--fault-length", type=float)
+    parser.add_argument("--sizes")
+    parser.add_argument("--speed", type=float)
+    parser.add_argument("--max-speed-error", type=float, default=0.005)
+    parser.add_argument("--min-order", type=float, default=1.0)
+    parser.add_argument("--expected-errors")
+    parser.add_argument("--order-pair", default="last")
+    parser.add_argument("--reference")
+    parser.add_argument("--reference-max", action="store_true")
+    parser.add_argument("--use-max", action="store_true")
     parser.add_argument("dirs", nargs="*")
     args = parser.parse_intermixed_args(rest)
     command = commands[0] if commands else []
@@ -252,6 +347,10 @@ def main():
         "output": lambda: output(args, command),
         "topology-differs": lambda: topology_differs(args, commands),
         "same-statistics": lambda: same_statistics(args),
+        "same-csv": lambda: same_csv(args),
+        "convergence": lambda: convergence(args, command),
+        "energy-drift": lambda: energy_drift(args),
+        "column-bound": lambda: column_bound(args),
     }[args.mode]()
     print(f"{len(failures)} check(s) failed" if failures else "all checks passed")
     sys.exit(1 if failures else 0)
