@@ -307,7 +307,9 @@ namespace fracas
     output();
     next_output += interval;
     const auto start = std::chrono::steady_clock::now();
-    while (current_time < end_time - 1e-6 * dt)
+    const unsigned long max_steps =
+      time_parameters.max_steps > 0 ? time_parameters.max_steps : std::numeric_limits<unsigned long>::max();
+    while (current_time < end_time - 1e-6 * dt && current_step < max_steps)
       {
         {
           TimerOutput::Scope scope(*timer, "time steps");
@@ -317,7 +319,7 @@ namespace fracas
         ++current_step;
         for (auto *p : every_step_postprocessors)
           p->after_step(*this);
-        const bool last = current_time >= end_time - 1e-6 * dt;
+        const bool last = current_time >= end_time - 1e-6 * dt || current_step >= max_steps;
         if (due() || last)
           {
             output();

@@ -149,6 +149,8 @@ namespace fracas
                         "0.9",
                         Patterns::Double(1e-6, 1),
                         "Time step as a fraction of the stable bound [-].");
+      prm.declare_entry("Maximum number of steps", "0", Patterns::Integer(0),
+                        "Stop after this many steps even before End time (benchmarks) [-]; 0: no limit.");
       prm.declare_entry(
         "Time step",
         "0",
@@ -305,6 +307,7 @@ namespace fracas
     time_parameters.end_time       = prm.get_double("End time");
     time_parameters.cfl_number     = prm.get_double("CFL number");
     time_parameters.user_time_step = prm.get_double("Time step");
+    time_parameters.max_steps      = prm.get_integer("Maximum number of steps");
     prm.leave_subsection();
 
     prm.enter_subsection("Output");

@@ -1,6 +1,10 @@
 # fracas tests: small .prm runs checked by check.py (Python standard library),
 # each figure held to a stated tolerance.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# Debian's python3 (check.py needs only its standard library).
+find_program(Python3_EXECUTABLE python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT Python3_EXECUTABLE)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+endif()
 
 set(CHECK ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check.py)
 set(FRACAS $<TARGET_FILE:fracas>)

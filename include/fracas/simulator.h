@@ -34,6 +34,7 @@ namespace fracas
     double cfl_number      = 0.9; ///< fraction of the stable step
     double user_time_step  = 0;   ///< [s]; 0: CFL number * stable step
     double output_interval = 0.1; ///< [s]
+    unsigned long max_steps = 0;  ///< 0: no limit
   };
 
   /// The point force of the Sources section.
