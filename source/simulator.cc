@@ -169,7 +169,7 @@ namespace fracas
   Simulator::set_initial_conditions()
   {
     auto &u = time_integrator->displacement();
-    auto &v = time_integrator->velocity();
+    auto &v = time_integrator->initial_velocity();
     for (std::uint32_t c = 0; c < offline.cells.n_owned; ++c)
       for (unsigned int i = 0; i < core::nodes_per_cell; ++i)
         {
@@ -181,7 +181,7 @@ namespace fracas
               v[6 * c + 2 * i + d] = initial_velocity.value(x, d);
             }
         }
-    time_integrator->initialize(0.0);
+    time_integrator->initialize(0.0, dt);
   }
 
   void

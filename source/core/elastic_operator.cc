@@ -52,61 +52,57 @@ namespace fracas::core
 
   template <bool damped, bool account>
   double
-  ElasticOperator::cell_loop(const double *u,
-                             const double *v,
-                             double       *force,
-                             const double  dt) const
+  ElasticOperator::cell_loop(const std::uint32_t begin, const std::uint32_t end, const double dt,
+                             const double *inverse_mass, double *u, double *v, double *f) const
   {
-    const std::uint32_t n          = data.cells.n_owned;
-    const double       *area       = data.cells.area.data();
-    const double       *grad       = data.cells.gradient.data();
-    double              dissipated = 0;
-    for (std::uint32_t c = 0; c < n; ++c)
+    const double *area       = data.cells.area.data();
+    const double *grad       = data.cells.gradient.data();
+    double        dissipated = 0;
+    for (std::uint32_t c = begin; c < end; ++c)
       {
+        double      *uc = u + 6 * std::size_t(c), *vc = v + 6 * std::size_t(c), *fc = f + 6 * std::size_t(c);
+        const double step_over_mass = dt * inverse_mass[c];
+        for (unsigned int k = 0; k < 6; ++k)
+          {
+            vc[k] += step_over_mass * fc[k];
+            uc[k] += dt * vc[k];
+          }
         const double *gx = grad + 6 * std::size_t(c);
         const double *gy = gx + 3;
         double        e[3];
-        strain(gx, gy, u + 6 * std::size_t(c), e);
-        double s[3] = {lambda * (e[0] + e[1]) + 2 * mu * e[0],
-                       lambda * (e[0] + e[1]) + 2 * mu * e[1],
-                       mu * e[2]};
+        strain(gx, gy, uc, e);
+        double s[3] = {lambda * (e[0] + e[1]) + 2 * mu * e[0], lambda * (e[0] + e[1]) + 2 * mu * e[1], mu * e[2]};
         if constexpr (damped)
           {
-            // Viscous stress eta * sym(grad v): eta (edot_xx, edot_yy,
-            // gammadot_xy / 2).
+            // Viscous stress eta * sym(grad v): eta (edot_xx, edot_yy, gammadot_xy / 2).
             double rate[3];
-            strain(gx, gy, v + 6 * std::size_t(c), rate);
+            strain(gx, gy, vc, rate);
             const double eta = viscosity[c];
             s[0] += eta * rate[0];
             s[1] += eta * rate[1];
             s[2] += 0.5 * eta * rate[2];
             if constexpr (account)
-              dissipated += dt * area[c] * eta *
-                            (rate[0] * rate[0] + rate[1] * rate[1] +
-                             0.5 * rate[2] * rate[2]);
+              dissipated += dt * area[c] * eta * (rate[0] * rate[0] + rate[1] * rate[1] + 0.5 * rate[2] * rate[2]);
           }
-        double      *f = force + 6 * std::size_t(c);
         const double a = area[c];
         for (unsigned int i = 0; i < 3; ++i)
           {
-            f[2 * i]     = -a * (s[0] * gx[i] + s[2] * gy[i]);
-            f[2 * i + 1] = -a * (s[2] * gx[i] + s[1] * gy[i]);
+            fc[2 * i]     = -a * (s[0] * gx[i] + s[2] * gy[i]);
+            fc[2 * i + 1] = -a * (s[2] * gx[i] + s[1] * gy[i]);
           }
       }
     return dissipated;
   }
 
   double
-  ElasticOperator::set_cell_forces(const double *u,
-                                   const double *v,
-                                   double       *force,
-                                   const double  dt,
-                                   const bool    account) const
+  ElasticOperator::advance_cells(const std::uint32_t begin, const std::uint32_t end, const double dt,
+                                 const double *inverse_mass, double *u, double *v, double *f,
+                                 const bool account) const
   {
     if (!has_damping())
-      return cell_loop<false, false>(u, v, force, dt);
-    return account ? cell_loop<true, true>(u, v, force, dt) :
-                     cell_loop<true, false>(u, v, force, dt);
+      return cell_loop<false, false>(begin, end, dt, inverse_mass, u, v, f);
+    return account ? cell_loop<true, true>(begin, end, dt, inverse_mass, u, v, f) :
+                     cell_loop<true, false>(begin, end, dt, inverse_mass, u, v, f);
   }
 
   double

@@ -77,6 +77,60 @@ namespace fracas::core
     };
 
     /// Orders cells: owned first (iterator order), then ghost face neighbours
+    /// Interleaves the bits of two 21-bit integers (a Morton key).
+    std::uint64_t
+    morton_key(const std::uint32_t ix, const std::uint32_t iy)
+    {
+      std::uint64_t key = 0;
+      for (unsigned int bit = 0; bit < 21; ++bit)
+        key |= (std::uint64_t((ix >> bit) & 1u) << (2 * bit)) | (std::uint64_t((iy >> bit) & 1u) << (2 * bit + 1));
+      return key;
+    }
+
+    /**
+     * The owned cells: those with a face neighbour on another rank first
+     * (their count in n_send), then the others; each group along a Morton
+     * curve of the centroids, so that neighbours are near in memory.
+     */
+    std::vector<CellIterator>
+    order_owned_cells(const parallel::fullydistributed::Triangulation<2> &tria, unsigned int &n_send)
+    {
+      std::vector<CellIterator> owned;
+      double                    lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+      for (const auto &cell : tria.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            owned.push_back(cell);
+            for (unsigned int d = 0; d < 2; ++d)
+              {
+                lo[d] = std::min(lo[d], cell->center()[d]);
+                hi[d] = std::max(hi[d], cell->center()[d]);
+              }
+          }
+      const double scale = double((1u << 21) - 1) / std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
+      std::vector<std::tuple<bool, std::uint64_t, std::uint64_t, CellIterator>> keyed;
+      for (const auto &cell : owned)
+        {
+          bool sends = false;
+          for (const unsigned int f : cell->face_indices())
+            sends = sends || (!cell->at_boundary(f) && !cell->neighbor(f)->is_locally_owned());
+          const auto c = cell->center();
+          keyed.emplace_back(!sends,
+                             morton_key(std::uint32_t((c[0] - lo[0]) * scale), std::uint32_t((c[1] - lo[1]) * scale)),
+                             cell->global_active_cell_index(),
+                             cell);
+          n_send += sends;
+        }
+      std::sort(keyed.begin(), keyed.end(), [](const auto &a, const auto &b) {
+        return std::tie(std::get<0>(a), std::get<1>(a), std::get<2>(a)) <
+               std::tie(std::get<0>(b), std::get<1>(b), std::get<2>(b));
+      });
+      std::vector<CellIterator> result;
+      for (const auto &k : keyed)
+        result.push_back(std::get<3>(k));
+      return result;
+    }
+
     /// by (owner, global index).
     std::map<CellIterator, std::uint32_t>
     number_cells(const parallel::fullydistributed::Triangulation<2> &tria,
@@ -84,12 +138,11 @@ namespace fracas::core
                  std::vector<CellIterator>                          &ordered)
     {
       std::map<CellIterator, std::uint32_t> index;
-      for (const auto &cell : tria.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            index[cell] = ordered.size();
-            ordered.push_back(cell);
-          }
+      for (const CellIterator &cell : order_owned_cells(tria, cells.n_send))
+        {
+          index[cell] = ordered.size();
+          ordered.push_back(cell);
+        }
       cells.n_owned = ordered.size();
 
       std::vector<std::tuple<unsigned int, std::uint64_t, CellIterator>> ghosts;

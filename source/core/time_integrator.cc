@@ -4,14 +4,10 @@
 
 namespace fracas::core
 {
-  TimeIntegrator::TimeIntegrator(
-    const OfflineData                                   &data,
-    const ElasticOperator                               &op,
-    const std::vector<const interfaces::InterfaceLaw *> &laws,
-    const BoundaryConditions                            &boundary,
-    const PointSource                                   &source,
-    GhostExchange                                       &exchange,
-    const double                                         density)
+  TimeIntegrator::TimeIntegrator(const OfflineData &data, const ElasticOperator &op,
+                                 const std::vector<const interfaces::InterfaceLaw *> &laws,
+                                 const BoundaryConditions &boundary, const PointSource &source,
+                                 GhostExchange &exchange, const double density)
     : data(data)
     , op(op)
     , laws(laws)
@@ -22,8 +18,7 @@ namespace fracas::core
     , inverse_mass(data.cells.n_total())
     , u(dofs_per_cell * std::size_t(data.cells.n_total()), 0.0)
     , v(dofs_per_cell * std::size_t(data.cells.n_total()), 0.0)
-    , a(dofs_per_cell * std::size_t(data.cells.n_total()), 0.0)
-    , dashpot_velocity(2 * boundary.dashpots().size())
+    , f(dofs_per_cell * std::size_t(data.cells.n_total()), 0.0)
   {
     for (std::uint32_t c = 0; c < data.cells.n_total(); ++c)
       {
@@ -33,109 +28,120 @@ namespace fracas::core
   }
 
   void
-  TimeIntegrator::compute_forces(const double time, const double dt)
+  TimeIntegrator::add_coupling_forces(const double time)
   {
-    // a holds the forces until update_velocity_and_acceleration().
-    std::fill(a.begin() + dofs_per_cell * std::size_t(data.cells.n_owned),
-              a.end(),
-              0.0);
-    exchange.start(u.data());
-    const double dissipated =
-      op.set_cell_forces(u.data(), v.data(), a.data(), dt, accounting);
-    exchange.finish();
+    std::fill(f.begin() + dofs_per_cell * std::size_t(data.cells.n_owned), f.end(), 0.0);
     for (const auto *law : laws)
-      law->add_forces(u.data(), a.data());
-    boundary.add_penalty_forces(u.data(), a.data());
-    source.add_force(time, a.data());
-    account.viscous += dissipated;
+      law->add_forces(u.data(), f.data());
+    boundary.add_penalty_forces(u.data(), f.data());
+    source.add_force(time, f.data());
   }
 
   void
-  TimeIntegrator::update_velocity_and_acceleration(const double dt)
+  TimeIntegrator::apply_dashpots(const double dt)
   {
-    const double half     = 0.5 * dt;
-    const auto  &dashpots = boundary.dashpots();
-    // Dashpot nodes: (m I + dt/2 C) v = m v_half + dt/2 F, solved per node.
-    for (std::size_t k = 0; k < dashpots.size(); ++k)
+    // (m + dt/2 C) v_new = (m - dt/2 C) v_old + dt F: replace F by the force
+    // that the explicit update turns into this v_new.
+    const double h = 0.5 * dt;
+    double       absorbed = 0;
+    for (const auto &d : boundary.dashpots())
       {
-        const auto  &d   = dashpots[k];
-        const double m   = mass[d.dof / dofs_per_cell];
-        const double rx  = m * v[d.dof] + half * a[d.dof],
-                     ry  = m * v[d.dof + 1] + half * a[d.dof + 1];
-        const double axx = m + half * d.xx, ayy = m + half * d.yy,
-                     axy            = half * d.xy;
-        const double det            = axx * ayy - axy * axy;
-        dashpot_velocity[2 * k]     = (ayy * rx - axy * ry) / det;
-        dashpot_velocity[2 * k + 1] = (axx * ry - axy * rx) / det;
+        const double m  = mass[d.dof / dofs_per_cell];
+        const double vx = v[d.dof], vy = v[d.dof + 1];
+        const double rx = m * vx - h * (d.xx * vx + d.xy * vy) + dt * f[d.dof];
+        const double ry = m * vy - h * (d.xy * vx + d.yy * vy) + dt * f[d.dof + 1];
+        const double axx = m + h * d.xx, ayy = m + h * d.yy, axy = h * d.xy;
+        const double det = axx * ayy - axy * axy;
+        const double nx = (ayy * rx - axy * ry) / det, ny = (axx * ry - axy * rx) / det;
+        f[d.dof]        = m * (nx - vx) / dt;
+        f[d.dof + 1]    = m * (ny - vy) / dt;
+        // Work of the dashpot force C v_avg over the step.
+        const double ax = 0.5 * (vx + nx), ay = 0.5 * (vy + ny);
+        absorbed += dt * (d.xx * ax * ax + 2 * d.xy * ax * ay + d.yy * ay * ay);
       }
-    const std::uint32_t n = data.cells.n_owned;
-    for (std::uint32_t c = 0; c < n; ++c)
-      {
-        const double inv = inverse_mass[c];
-        double      *vc  = &v[dofs_per_cell * std::size_t(c)],
-               *ac       = &a[dofs_per_cell * std::size_t(c)];
-        for (unsigned int k = 0; k < dofs_per_cell; ++k)
-          {
-            ac[k] *= inv;
-            vc[k] += half * ac[k];
-          }
-      }
-    for (std::size_t k = 0; k < dashpots.size(); ++k)
-      {
-        const auto  &d   = dashpots[k];
-        const double inv = inverse_mass[d.dof / dofs_per_cell];
-        const double vx  = dashpot_velocity[2 * k],
-                     vy  = dashpot_velocity[2 * k + 1];
-        v[d.dof]         = vx;
-        v[d.dof + 1]     = vy;
-        a[d.dof] -= inv * (d.xx * vx + d.xy * vy);
-        a[d.dof + 1] -= inv * (d.xy * vx + d.yy * vy);
-      }
+    account.absorbed += absorbed;
   }
 
   void
-  TimeIntegrator::initialize(const double time)
+  TimeIntegrator::initialize(const double time, const double dt)
   {
-    compute_forces(time, 0.0);
-    // At t = 0 the dashpot force is -C v(0), explicit.
-    update_velocity_and_acceleration(0.0);
-    last_absorbed_power = boundary.absorbed_power(v.data());
-    last_source_power   = source.work_rate(time, v.data());
+    half_step = 0.5 * dt;
+    // F_0 at u_0 (v holds v_0 for the damping), then v_{-1/2} = v_0 - dt/2 M^-1 F_0.
+    exchange.exchange(u.data());
+    op.advance_cells(0, data.cells.n_owned, 0.0, inverse_mass.data(), u.data(), v.data(), f.data(), false);
+    add_coupling_forces(time);
+    const std::vector<double> v0(v);
+    for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
+      for (unsigned int k = 0; k < dofs_per_cell; ++k)
+        v[dofs_per_cell * c + k] -= half_step * inverse_mass[c] * f[dofs_per_cell * c + k];
+    // Dashpot nodes: (m + dt/2 C) v_0 = m v_{-1/2} + dt/2 F_0.
+    for (const auto &d : boundary.dashpots())
+      {
+        const double m = mass[d.dof / dofs_per_cell];
+        v[d.dof]     = v0[d.dof] + half_step / m * (d.xx * v0[d.dof] + d.xy * v0[d.dof + 1] - f[d.dof]);
+        v[d.dof + 1] = v0[d.dof + 1] + half_step / m * (d.xy * v0[d.dof] + d.yy * v0[d.dof + 1] - f[d.dof + 1]);
+      }
+    v_now_valid = false;
   }
 
   void
   TimeIntegrator::step(const double time, const double dt)
   {
-    const std::size_t n    = dofs_per_cell * std::size_t(data.cells.n_owned);
-    const double      half = 0.5 * dt;
-    for (std::size_t k = 0; k < n; ++k)
-      {
-        v[k] += half * a[k];
-        u[k] += dt * v[k];
-      }
-    compute_forces(time + dt, dt);
-    update_velocity_and_acceleration(dt);
+    // Work of the source force F(t_n) over the step: dt F . (v_{n-1/2} + v_{n+1/2}) / 2.
     if (accounting)
+      account.source_work += 0.5 * dt * source.work_rate(time, v.data());
+    apply_dashpots(dt);
+    const std::uint32_t n_send = data.cells.n_send, n_owned = data.cells.n_owned;
+    double dissipated = op.advance_cells(0, n_send, dt, inverse_mass.data(), u.data(), v.data(), f.data(), accounting);
+    exchange.start(u.data());
+    dissipated += op.advance_cells(n_send, n_owned, dt, inverse_mass.data(), u.data(), v.data(), f.data(), accounting);
+    exchange.finish();
+    if (accounting)
+      account.source_work += 0.5 * dt * source.work_rate(time, v.data());
+    add_coupling_forces(time + dt);
+    account.viscous += dissipated;
+    v_now_valid = false;
+  }
+
+  void
+  TimeIntegrator::cell_velocity(const std::uint32_t c, double out[6]) const
+  {
+    for (unsigned int k = 0; k < dofs_per_cell; ++k)
+      out[k] = v[dofs_per_cell * std::size_t(c) + k] + half_step * inverse_mass[c] * f[dofs_per_cell * std::size_t(c) + k];
+  }
+
+  const std::vector<double> &
+  TimeIntegrator::velocity() const
+  {
+    if (v_now_valid)
+      return v_now;
+    v_now.resize(v.size());
+    for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
+      cell_velocity(c, &v_now[dofs_per_cell * std::size_t(c)]);
+    // Dashpot nodes: (m + dt/2 C) v_n = m v_{n-1/2} + dt/2 F_n.
+    for (const auto &d : boundary.dashpots())
       {
-        const double absorbed_power = boundary.absorbed_power(v.data());
-        const double source_power   = source.work_rate(time + dt, v.data());
-        account.absorbed += half * (last_absorbed_power + absorbed_power);
-        account.source_work += half * (last_source_power + source_power);
-        last_absorbed_power = absorbed_power;
-        last_source_power   = source_power;
+        const double m  = mass[d.dof / dofs_per_cell];
+        const double rx = m * v[d.dof] + half_step * f[d.dof], ry = m * v[d.dof + 1] + half_step * f[d.dof + 1];
+        const double axx = m + half_step * d.xx, ayy = m + half_step * d.yy, axy = half_step * d.xy;
+        const double det = axx * ayy - axy * axy;
+        v_now[d.dof]     = (ayy * rx - axy * ry) / det;
+        v_now[d.dof + 1] = (axx * ry - axy * rx) / det;
       }
+    v_now_valid = true;
+    return v_now;
   }
 
   double
   TimeIntegrator::kinetic_energy() const
   {
-    double energy = 0;
+    const auto &vn     = velocity();
+    double      energy = 0;
     for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
       {
         double sum = 0;
         for (unsigned int k = 0; k < dofs_per_cell; ++k)
-          sum += v[dofs_per_cell * std::size_t(c) + k] *
-                 v[dofs_per_cell * std::size_t(c) + k];
+          sum += vn[dofs_per_cell * std::size_t(c) + k] * vn[dofs_per_cell * std::size_t(c) + k];
         energy += 0.5 * sum * mass[c];
       }
     return energy;

@@ -118,16 +118,17 @@ namespace fracas::postprocess
     record(const Simulator &simulator)
     {
       const auto &u = simulator.integrator().displacement();
-      const auto &v = simulator.integrator().velocity();
       for (const Located &l : local)
         {
+          double v[6];
+          simulator.integrator().cell_velocity(l.cell, v);
           std::vector<double> row = {simulator.time(), double(l.station), points[l.station][0], points[l.station][1],
                                      0, 0, 0, 0};
           for (unsigned int i = 0; i < 3; ++i)
             for (unsigned int d = 0; d < 2; ++d)
               {
                 row[4 + d] += l.weight[i] * u[6 * std::size_t(l.cell) + 2 * i + d];
-                row[6 + d] += l.weight[i] * v[6 * std::size_t(l.cell) + 2 * i + d];
+                row[6 + d] += l.weight[i] * v[2 * i + d];
               }
           buffer.insert(buffer.end(), row.begin(), row.end());
         }

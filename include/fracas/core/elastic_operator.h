@@ -24,17 +24,16 @@ namespace fracas::core
                     double             damping_fraction);
 
     /**
-     * Sets force (owned cells only, overwritten) to the cell forces at
-     * displacement u and, for the damping, velocity v. Returns the energy
-     * dissipated by the damping over a step dt, dt A eta eps_dot : eps_dot, if
-     * @p account is set (else 0).
+     * The fused leapfrog pass over the cells [begin, end): for each cell,
+     * v += dt M^-1 f; u += dt v; then f = the cell force at the new u and,
+     * for the damping, the new v (the mid-step velocity). One read and one
+     * write of u, v, f per cell and step. Returns the energy the damping
+     * dissipated over the step, dt A eta eps_dot : eps_dot, if @p account
+     * is set (else 0). With dt = 0 it only computes the forces.
      */
     double
-    set_cell_forces(const double *u,
-                    const double *v,
-                    double       *force,
-                    double        dt,
-                    bool          account) const;
+    advance_cells(std::uint32_t begin, std::uint32_t end, double dt, const double *inverse_mass, double *u,
+                  double *v, double *f, bool account) const;
 
     /// Stress (xx, yy, xy) of cell c from its 6 displacements u_cell [Pa].
     void
@@ -62,7 +61,8 @@ namespace fracas::core
   private:
     template <bool damped, bool account>
     double
-    cell_loop(const double *u, const double *v, double *force, double dt) const;
+    cell_loop(std::uint32_t begin, std::uint32_t end, double dt, const double *inverse_mass, double *u,
+              double *v, double *f) const;
 
     const OfflineData &data;
     double             density, lambda, mu;

@@ -13,8 +13,10 @@ namespace fracas::core
 
   /**
    * Per-cell geometry, computed once (structure of arrays). Cells
-   * [0, n_owned) are this rank's, [n_owned, n_owned + n_ghost) the face
-   * neighbours owned by other ranks, ordered by (owner rank, global index).
+   * [0, n_owned) are this rank's: first the n_send that other ranks need,
+   * then the rest, each group along a Morton curve for locality;
+   * [n_owned, n_owned + n_ghost) are the face neighbours owned by other
+   * ranks, ordered by (owner rank, global index).
    * Node i of a cell is deal.II's vertex i; nodal arrays are node-major,
    * (x0, y0, x1, y1, x2, y2).
    */
@@ -22,6 +24,8 @@ namespace fracas::core
   {
     unsigned int               n_owned = 0;
     unsigned int               n_ghost = 0;
+    /// Owned cells [0, n_send) are face neighbours of other ranks' cells.
+    unsigned int               n_send = 0;
     std::vector<std::uint64_t> global_index;
     std::vector<double>        area; ///< [m^2]
     std::vector<double>

@@ -12,8 +12,7 @@
 
 namespace fracas::core
 {
-  /// Energies that left the mechanical system, accumulated over the steps
-  /// [J/m].
+  /// Energies that left the mechanical system, accumulated over the steps [J/m].
   struct EnergyAccount
   {
     double viscous     = 0; ///< dissipated by the Munjiza damping
@@ -22,14 +21,16 @@ namespace fracas::core
   };
 
   /**
-   * Explicit central differences in velocity-Verlet form, lumped mass
-   * rho A / 3 per node:
-   *   v_half = v + dt/2 a;  u += dt v_half;  F = f(u, v_half, t + dt);
-   *   v = v_half + dt/2 M^-1 F;  a = M^-1 F,
-   * with the boundary dashpots implicit in the velocity update. The ghost
-   * displacements are exchanged while the cell forces are computed. With
-   * accounting on, the viscous, absorbed and source energies are summed
-   * (for the energy postprocessor; off, they cost nothing).
+   * Explicit central differences in leapfrog form with the lumped mass
+   * rho A / 3 per node: the velocity is kept at mid-steps,
+   *   v_{n+1/2} = v_{n-1/2} + dt M^-1 F_n,  u_{n+1} = u_n + dt v_{n+1/2},
+   * fused with the cell forces into one pass over the cells (see
+   * ElasticOperator::advance_cells). The owned cells that other ranks need
+   * come first, so their ghost exchange runs while the other cells are
+   * computed. Boundary dashpots are implicit (the average of the two
+   * mid-step velocities); the damping sees v_{n+1/2}. The velocity at the
+   * steps themselves, v_n = v_{n-1/2} + dt/2 M^-1 F_n, is computed when
+   * asked for (output, energies, receivers).
    */
   class TimeIntegrator
   {
@@ -37,74 +38,60 @@ namespace fracas::core
     TimeIntegrator(const OfflineData                                   &data,
                    const ElasticOperator                               &op,
                    const std::vector<const interfaces::InterfaceLaw *> &laws,
-                   const BoundaryConditions &boundary,
-                   const PointSource        &source,
-                   GhostExchange            &exchange,
-                   double                    density);
+                   const BoundaryConditions                            &boundary,
+                   const PointSource                                   &source,
+                   GhostExchange                                       &exchange,
+                   double                                               density);
 
+    /// Sum the dissipated, absorbed and source energies (else they cost nothing).
     void
     set_accounting(bool on)
     {
       accounting = on;
     }
 
-    /// Computes the acceleration of the state set in displacement() and
-    /// velocity().
-    void
-    initialize(double time);
+    /// The displacement u_n (6 per cell; set the initial one before initialize()).
+    std::vector<double> &displacement() { return u; }
+    const std::vector<double> &displacement() const { return u; }
 
-    /// Advances from @p time to time + dt.
+    /// Where to put the initial velocity before initialize().
+    std::vector<double> &initial_velocity() { return v; }
+
+    /// Computes F_0 and starts the leapfrog: v_{-1/2} from v_0.
+    void
+    initialize(double time, double dt);
+
+    /// Advances from @p time to time + dt (dt fixed since initialize()).
     void
     step(double time, double dt);
 
-    std::vector<double> &
-    displacement()
-    {
-      return u;
-    }
-    std::vector<double> &
-    velocity()
-    {
-      return v;
-    }
+    /// The velocity at the current step, v_n (owned cells; computed when asked).
     const std::vector<double> &
-    displacement() const
-    {
-      return u;
-    }
-    const std::vector<double> &
-    velocity() const
-    {
-      return v;
-    }
-    const EnergyAccount &
-    energy_account() const
-    {
-      return account;
-    }
+    velocity() const;
+
+    /// v_n of one owned cell (6 values), without computing the whole field.
+    void
+    cell_velocity(std::uint32_t cell, double out[6]) const;
+
+    const EnergyAccount &energy_account() const { return account; }
 
     /// Nodal mass per cell, rho A / 3 (owned and ghost cells) [kg/m].
-    const std::vector<double> &
-    nodal_mass() const
-    {
-      return mass;
-    }
+    const std::vector<double> &nodal_mass() const { return mass; }
 
-    /// Kinetic energy of the owned cells [J/m].
+    /// Kinetic energy of the owned cells at the current step [J/m].
     double
     kinetic_energy() const;
 
-    /// Energy stored in the interfaces (each once over the ranks) and the
-    /// boundary springs [J/m].
+    /// Energy stored in the interfaces (each once over the ranks) and the boundary springs [J/m].
     double
     stored_interface_energy() const;
 
   private:
     void
-    compute_forces(double time, double dt);
+    add_coupling_forces(double time);
 
     void
-    update_velocity_and_acceleration(double dt);
+    apply_dashpots(double dt);
 
     const OfflineData                            &data;
     const ElasticOperator                        &op;
@@ -113,11 +100,12 @@ namespace fracas::core
     const PointSource                            &source;
     GhostExchange                                &exchange;
     std::vector<double>                           mass, inverse_mass;
-    std::vector<double>                           u, v, a;
-    std::vector<double>                           dashpot_velocity;
+    std::vector<double>                           u, v, f; ///< u_n, v_{n-1/2}, F_n
+    double                                        half_step = 0;
     bool                                          accounting = false;
     EnergyAccount                                 account;
-    double last_absorbed_power = 0, last_source_power = 0;
+    mutable std::vector<double>                   v_now;
+    mutable bool                                  v_now_valid = false;
   };
 } // namespace fracas::core
 
