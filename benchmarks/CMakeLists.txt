@@ -1,1 +1,9 @@
-
+# Benchmarks are scripts, benchmarks/<name>/run [BUILD_DIR], that print their
+# figures last as `figure: value unit' lines. `cmake --build build --target
+# benchmarks' runs them all (minutes; not part of ctest).
+add_custom_target(benchmarks
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kernel-throughput/run ${CMAKE_BINARY_DIR}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/accuracy-of-coupling/run ${CMAKE_BINARY_DIR}
+  DEPENDS fracas
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  USES_TERMINAL)

@@ -7,6 +7,8 @@
 #include <fracas/core/offline_data_builder.h>
 #include <fracas/simulator.h>
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -335,9 +337,16 @@ namespace fracas
     const double cells =
       Utilities::MPI::sum(static_cast<double>(offline.cells.n_owned),
                           mpi_communicator);
-    pcout << std::setprecision(4) << "Done: " << current_step << " steps in "
-          << seconds << " s wall, "
-          << (seconds > 0 ? cells * current_step / seconds : 0.0)
-          << " element-steps/s\n";
+    rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    const double resident = Utilities::MPI::sum(double(usage.ru_maxrss) * 1024.0, mpi_communicator);
+    const double offline_bytes = Utilities::MPI::sum(double(offline.memory_bytes()), mpi_communicator);
+    const double state_bytes =
+      Utilities::MPI::sum(3.0 * sizeof(double) * time_integrator->displacement().size(), mpi_communicator);
+    pcout << std::setprecision(4) << "Done: " << current_step << " steps in " << seconds << " s wall, "
+          << (seconds > 0 ? cells * current_step / seconds : 0.0) << " element-steps/s\n"
+          << "Memory: peak resident " << resident / 1e6 << " MB over all ranks (" << resident / cells
+          << " bytes/cell); offline data " << offline_bytes / cells << " bytes/cell, state u, v, f "
+          << state_bytes / cells << " bytes/cell\n";
   }
 } // namespace fracas

@@ -7,6 +7,8 @@
 #include <fracas/base/parameters.h>
 #include <fracas/mesh/discretization.h>
 
+#include <chrono>
+#include <iomanip>
 #include <ostream>
 
 namespace fracas::mesh
@@ -37,6 +39,9 @@ namespace fracas::mesh
       "The gmsh mesh file for Source = file. Curves of the physical group named "
       "`fault' are the main fault, of `S0' the energy surface; every other "
       "physical curve group is outer boundary, its tag the boundary id.");
+    prm.declare_entry("Save mesh as", "", Patterns::FileName(Patterns::FileName::output),
+                      "For Source = rectangle: also write the generated mesh to this gmsh file "
+                      "(with the physical groups that Source = file reads back); empty: do not.");
     prm.enter_subsection("Rectangle");
     prm.declare_entry("x min",
                       "-10000",
@@ -101,6 +106,7 @@ namespace fracas::mesh
     prm.enter_subsection("Mesh");
     source    = prm.get("Source");
     file_name = prm.get("File name");
+    save_as   = prm.get("Save mesh as");
     prm.enter_subsection("Rectangle");
     RectangleGeometry &g = rectangle;
     g.x_min              = prm.get_double("x min");
@@ -169,11 +175,28 @@ namespace fracas::mesh
   {
     if (source == "file")
       return read_msh_file(file_name);
-    return generate_rectangle(rectangle);
+    return generate_rectangle(rectangle, save_as);
   }
 
   namespace
   {
+    /// Wall-clock laps.
+    class Stopwatch
+    {
+    public:
+      double
+      lap()
+      {
+        const auto now = std::chrono::steady_clock::now();
+        const double s = std::chrono::duration<double>(now - last).count();
+        last           = now;
+        return s;
+      }
+
+    private:
+      std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+    };
+
     /// The serial triangulation of the mesh data, with fault, S_0 and boundary
     /// tags.
     void
@@ -239,11 +262,15 @@ namespace fracas::mesh
     // rank.
     MeshData    data;
     std::string error;
+    Stopwatch   clock;
+    double      seconds[5] = {0, 0, 0, 0, 0}; // gmsh, checks, serial, METIS, distribution
     if (root)
       try
         {
           data        = make_mesh_data();
+          seconds[0]  = clock.lap();
           mesh_report = analyse(data);
+          seconds[1]  = clock.lap();
         }
       catch (const std::exception &e)
         {
@@ -255,6 +282,7 @@ namespace fracas::mesh
 
     const auto generator = [&](Triangulation<2> &serial) {
       build_triangulation(data, serial);
+      seconds[2] = clock.lap();
     };
     const auto partitioner =
       [&](Triangulation<2> &serial, const MPI_Comm, const unsigned int) {
@@ -262,6 +290,7 @@ namespace fracas::mesh
                                            serial,
                                            SparsityTools::Partitioner::metis);
         partition_faces = count_partition_faces(serial);
+        seconds[3]      = clock.lap();
       };
     const auto description = TriangulationDescription::Utilities::
       create_description_from_triangulation_in_groups<2, 2>(generator,
@@ -275,8 +304,12 @@ namespace fracas::mesh
       Utilities::MPI::broadcast(mpi_communicator, partition_faces, 0);
 
     tria->create_triangulation(description);
+    seconds[4]            = clock.lap();
     const double expected = (source == "file") ? 0.0 : rectangle.fault_length;
-    if (Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
-      log << format_report(mesh_report, expected) << std::flush;
+    if (root)
+      log << format_report(mesh_report, expected) << std::setprecision(3) << "Mesh setup: gmsh "
+          << seconds[0] << " s, checks " << seconds[1] << " s, serial triangulation " << seconds[2]
+          << " s, METIS " << seconds[3] << " s, distribution " << seconds[4] << " s\n"
+          << std::flush;
   }
 } // namespace fracas::mesh

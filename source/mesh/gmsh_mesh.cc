@@ -4,6 +4,7 @@
 #include <gmsh.h>
 
 #include <cmath>
+#include <map>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -201,8 +202,37 @@ namespace fracas::mesh
     return expr.str();
   }
 
+  namespace
+  {
+    const char *side_name[4] = {"left", "right", "bottom", "top"};
+
+    /**
+     * Physical groups named as read_msh_file expects, so that a saved mesh
+     * reads back the same: curves by the class of their first edge.
+     */
+    void
+    add_physical_groups(const std::map<int, EdgeInfo> &curve_class)
+    {
+      std::map<std::string, std::vector<int>> groups;
+      for (const auto &[curve, info] : curve_class)
+        groups[info.tag == EdgeTag::fault          ? "fault" :
+               info.tag == EdgeTag::energy_surface ? "S0" :
+                                                     side_name[info.boundary_id]]
+          .push_back(curve);
+      int tag = 1;
+      for (const auto &[name, curves] : groups)
+        gmsh::model::setPhysicalName(1, gmsh::model::addPhysicalGroup(1, curves, tag++), name);
+      gmsh::vectorpair surfaces;
+      gmsh::model::getEntities(surfaces, 2);
+      std::vector<int> surface_tags;
+      for (const auto &entry : surfaces)
+        surface_tags.push_back(entry.second);
+      gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, surface_tags), "domain");
+    }
+  } // namespace
+
   MeshData
-  generate_rectangle(const RectangleGeometry &g)
+  generate_rectangle(const RectangleGeometry &g, const std::string &save_as)
   {
     GmshSession session;
     build_geometry(g);
@@ -212,14 +242,22 @@ namespace fracas::mesh
     std::unordered_map<std::size_t, unsigned int> index_of_node;
     MeshData mesh = extract_triangles(index_of_node);
 
-    gmsh::vectorpair curves;
+    gmsh::vectorpair        curves;
+    std::map<int, EdgeInfo> curve_class;
     gmsh::model::getEntities(curves, 1);
     for (const auto &[dim, curve] : curves)
       for (const Edge &edge : curve_edges(curve, index_of_node))
-        if (const auto info = classify(g,
-                                       mesh.vertices[edge.first],
-                                       mesh.vertices[edge.second]))
-          mesh.tagged_edges[edge] = *info;
+        if (const auto info = classify(g, mesh.vertices[edge.first], mesh.vertices[edge.second]))
+          {
+            mesh.tagged_edges[edge] = *info;
+            curve_class.emplace(curve, *info);
+          }
+    if (!save_as.empty())
+      {
+        add_physical_groups(curve_class);
+        gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+        gmsh::write(save_as);
+      }
     return mesh;
   }
 
@@ -248,6 +286,9 @@ namespace fracas::mesh
         std::string name;
         gmsh::model::getPhysicalName(dim, group, name);
         EdgeInfo info{EdgeTag::boundary, static_cast<unsigned int>(group)};
+        for (unsigned int side = 0; side < 4; ++side)
+          if (name == side_name[side])
+            info.boundary_id = side;
         if (name == "fault")
           info = EdgeInfo{EdgeTag::fault, 0};
         else if (name == "S0")

@@ -120,6 +120,18 @@ namespace fracas::core
     Interfaces    interfaces;
     BoundaryEdges boundary;
     GhostPlan     ghosts;
+
+    /// Bytes held by the arrays (capacity), for the memory figures.
+    std::size_t
+    memory_bytes() const
+    {
+      const auto bytes = [](const auto &v) { return v.capacity() * sizeof(v[0]); };
+      return bytes(cells.global_index) + bytes(cells.area) + bytes(cells.gradient) + bytes(cells.coordinates) +
+             bytes(cells.size) + bytes(interfaces.cell_minus) + bytes(interfaces.cell_plus) +
+             bytes(interfaces.nodes) + bytes(interfaces.normal) + bytes(interfaces.length) +
+             bytes(interfaces.size) + bytes(interfaces.owned) + bytes(boundary.cell) + bytes(boundary.nodes) +
+             bytes(boundary.normal) + bytes(boundary.length) + bytes(boundary.boundary_id);
+    }
   };
 } // namespace fracas::core
 

@@ -91,6 +91,7 @@ namespace fracas::mesh
     std::unique_ptr<dealii::parallel::fullydistributed::Triangulation<2>> tria;
     std::string       source;
     std::string       file_name;
+    std::string       save_as;
     RectangleGeometry rectangle;
     MeshReport        mesh_report;
     unsigned long     partition_faces = 0;

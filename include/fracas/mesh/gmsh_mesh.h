@@ -26,12 +26,13 @@ namespace fracas::mesh
   /// Meshes the geometry with gmsh's frontal-Delaunay algorithm (OpenCASCADE
   /// kernel).
   MeshData
-  generate_rectangle(const RectangleGeometry &geometry);
+  generate_rectangle(const RectangleGeometry &geometry, const std::string &save_as = "");
 
   /**
    * Reads a gmsh file of first-order triangles. Curves of the physical group
    * named "fault" become the main fault, "S0" the energy surface; every other
-   * physical curve group is outer boundary with its tag as boundary id.
+   * physical curve group is outer boundary: `left', `right', `bottom', `top'
+   * are ids 0-3, any other has its tag as boundary id.
    */
   MeshData
   read_msh_file(const std::string &file_name);
