@@ -180,3 +180,21 @@ foreach(coupling penalty "interior penalty")
   set_tests_properties(mpi/same-stations-${tag} PROPERTIES
     DEPENDS "mpi/stations-1-rank-${tag};mpi/stations-2-ranks-${tag}")
 endforeach()
+
+# Energy balance with damping, absorbing sides and a point force: the
+# relative residual stays below 1e-3 (the leapfrog's bounded O(dt^2) term:
+# 3e-5 with the penalty step, 6e-4 with the 4x larger SIPG step).
+foreach(coupling penalty "interior penalty")
+  string(REPLACE " " "-" tag ${coupling})
+  fracas_test(waves/energy-balance-${tag} ${CMAKE_COMMAND} -DFRACAS=${FRACAS}
+    -DCHECK=${Python3_EXECUTABLE}$<SEMICOLON>${CMAKE_CURRENT_SOURCE_DIR}/check.py
+    -DPRM=${WAVES}/energy-balance.prm -DOUT=output-energy-balance-${tag} -DCOUPLING=${coupling}
+    "-DCHECK_ARGS=column-bound$<SEMICOLON>--columns$<SEMICOLON>energy_balance_residual$<SEMICOLON>--abs$<SEMICOLON>--use-max$<SEMICOLON>--rtol$<SEMICOLON>1e-3"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
+endforeach()
+
+# A generated mesh saved with Mesh/Save mesh as reads back with the same topology.
+fracas_test(mesh/save-and-read-back ${CHECK} topology-same --
+  ${FRACAS} ${SMALL} --set "Time/End time=0" --set "Mesh/Save mesh as=saved.msh" --output output-save --next
+  ${FRACAS} ${SMALL} --set "Time/End time=0" --set Mesh/Source=file --set "Mesh/File name=saved.msh"
+  --output output-read-back)

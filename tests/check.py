@@ -274,7 +274,7 @@ def column_bound(args):
     """The last (or max) value of a statistics column is below a bound."""
     with open(os.path.join(args.dirs[0], "statistics.csv")) as f:
         rows = list(csv.DictReader(f))
-    values = [float(r[args.columns]) for r in rows]
+    values = [abs(float(r[args.columns])) if args.abs else float(r[args.columns]) for r in rows]
     value = max(values) if args.use_max else values[-1]
     reference = float(rows[0][args.reference]) if args.reference else 1.0
     if args.reference_max:
@@ -282,6 +282,16 @@ def column_bound(args):
     ratio = value / reference
     check(math.isfinite(ratio) and ratio <= args.rtol,
           f"{'max' if args.use_max else 'final'} {args.columns} / {args.reference or '1'} = {ratio:.4g} <= {args.rtol}")
+
+
+def topology_same(args, commands):
+    outs = [run(c).stdout for c in commands]
+    hashes = [number(r"topology hash = (\w+)", o) for o in outs]
+    faults = [number(r"(\d+) fault edges", o) for o in outs]
+    s0 = [number(r"(\d+) S_0 edges", o) for o in outs]
+    print(f"hashes {hashes}, fault edges {faults}, S_0 edges {s0}")
+    check(hashes[0] == hashes[1], "the same connectivity")
+    check(faults[0] == faults[1] and s0[0] == s0[1], "the same fault and S_0 edges")
 
 
 def same_statistics(args):
@@ -336,6 +346,7 @@ def main():
     parser.add_argument("--reference")
     parser.add_argument("--reference-max", action="store_true")
     parser.add_argument("--use-max", action="store_true")
+    parser.add_argument("--abs", action="store_true")
     parser.add_argument("dirs", nargs="*")
     args = parser.parse_intermixed_args(rest)
     command = commands[0] if commands else []
@@ -346,6 +357,7 @@ def main():
         "partition": lambda: partition(args, command),
         "output": lambda: output(args, command),
         "topology-differs": lambda: topology_differs(args, commands),
+        "topology-same": lambda: topology_same(args, commands),
         "same-statistics": lambda: same_statistics(args),
         "same-csv": lambda: same_csv(args),
         "convergence": lambda: convergence(args, command),

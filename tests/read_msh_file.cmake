@@ -3,7 +3,7 @@ execute_process(COMMAND ${GMSH} -2 ${GEO} -o ${MSH} RESULT_VARIABLE rc OUTPUT_QU
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "gmsh failed on ${GEO}")
 endif()
-execute_process(COMMAND ${CHECK} figures --expected ${EXPECTED} --select "^(Mesh|Interfaces)" --rtol 1e-9
+execute_process(COMMAND ${CHECK} figures --expected ${EXPECTED} --select "^(Mesh:|Mesh check|Interfaces)" --rtol 1e-9
   -- ${FRACAS} ${SMALL} --set Mesh/Source=file --set "Mesh/File name=${MSH}" --set "Time/End time=0"
   --output output-read-msh RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

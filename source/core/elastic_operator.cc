@@ -61,14 +61,20 @@ namespace fracas::core
     for (std::uint32_t c = begin; c < end; ++c)
       {
         double      *uc = u + 6 * std::size_t(c), *vc = v + 6 * std::size_t(c), *fc = f + 6 * std::size_t(c);
+        const double *gx = grad + 6 * std::size_t(c);
+        const double *gy = gx + 3;
+        // Leapfrog energy identity: the work of the viscous forces over
+        // [t_n, t_n+1] is dt/2 (G_n + G_n+1) . v_n+1/2, G_n from v_n-1/2 (in f)
+        // and G_n+1 from v_n+1/2.
+        double rate_old[3] = {0, 0, 0};
+        if constexpr (damped && account)
+          strain(gx, gy, vc, rate_old);
         const double step_over_mass = dt * inverse_mass[c];
         for (unsigned int k = 0; k < 6; ++k)
           {
             vc[k] += step_over_mass * fc[k];
             uc[k] += dt * vc[k];
           }
-        const double *gx = grad + 6 * std::size_t(c);
-        const double *gy = gx + 3;
         double        e[3];
         strain(gx, gy, uc, e);
         double s[3] = {lambda * (e[0] + e[1]) + 2 * mu * e[0], lambda * (e[0] + e[1]) + 2 * mu * e[1], mu * e[2]};
@@ -82,7 +88,9 @@ namespace fracas::core
             s[1] += eta * rate[1];
             s[2] += 0.5 * eta * rate[2];
             if constexpr (account)
-              dissipated += dt * area[c] * eta * (rate[0] * rate[0] + rate[1] * rate[1] + 0.5 * rate[2] * rate[2]);
+              dissipated += 0.5 * dt * area[c] * eta *
+                            ((rate_old[0] + rate[0]) * rate[0] + (rate_old[1] + rate[1]) * rate[1] +
+                             0.5 * (rate_old[2] + rate[2]) * rate[2]);
           }
         const double a = area[c];
         for (unsigned int i = 0; i < 3; ++i)

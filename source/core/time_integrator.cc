@@ -43,7 +43,6 @@ namespace fracas::core
     // (m + dt/2 C) v_new = (m - dt/2 C) v_old + dt F: replace F by the force
     // that the explicit update turns into this v_new.
     const double h = 0.5 * dt;
-    double       absorbed = 0;
     for (const auto &d : boundary.dashpots())
       {
         const double m  = mass[d.dof / dofs_per_cell];
@@ -55,11 +54,40 @@ namespace fracas::core
         const double nx = (ayy * rx - axy * ry) / det, ny = (axx * ry - axy * rx) / det;
         f[d.dof]        = m * (nx - vx) / dt;
         f[d.dof + 1]    = m * (ny - vy) / dt;
-        // Work of the dashpot force C v_avg over the step.
-        const double ax = 0.5 * (vx + nx), ay = 0.5 * (vy + ny);
-        absorbed += dt * (d.xx * ax * ax + 2 * d.xy * ax * ay + d.yy * ay * ay);
       }
-    account.absorbed += absorbed;
+  }
+
+  void
+  TimeIntegrator::dashpot_velocities(std::vector<double> &out) const
+  {
+    // (m + dt/2 C) v_n = m v_{n-1/2} + dt/2 F_n at the dashpot nodes.
+    const auto &dashpots = boundary.dashpots();
+    out.resize(2 * dashpots.size());
+    for (std::size_t k = 0; k < dashpots.size(); ++k)
+      {
+        const auto  &d  = dashpots[k];
+        const double m  = mass[d.dof / dofs_per_cell];
+        const double rx = m * v[d.dof] + half_step * f[d.dof], ry = m * v[d.dof + 1] + half_step * f[d.dof + 1];
+        const double axx = m + half_step * d.xx, ayy = m + half_step * d.yy, axy = half_step * d.xy;
+        const double det = axx * ayy - axy * axy;
+        out[2 * k]       = (ayy * rx - axy * ry) / det;
+        out[2 * k + 1]   = (axx * ry - axy * rx) / det;
+      }
+  }
+
+  double
+  TimeIntegrator::dashpot_work(const std::vector<double> &a, const std::vector<double> &b) const
+  {
+    // sum over the dashpot nodes of (a_n + b_n)^T C v_{n+1/2}
+    const auto &dashpots = boundary.dashpots();
+    double      work     = 0;
+    for (std::size_t k = 0; k < dashpots.size(); ++k)
+      {
+        const auto  &d  = dashpots[k];
+        const double sx = a[2 * k] + b[2 * k], sy = a[2 * k + 1] + b[2 * k + 1];
+        work += sx * (d.xx * v[d.dof] + d.xy * v[d.dof + 1]) + sy * (d.xy * v[d.dof] + d.yy * v[d.dof + 1]);
+      }
+    return work;
   }
 
   void
@@ -82,25 +110,39 @@ namespace fracas::core
         v[d.dof + 1] = v0[d.dof + 1] + half_step / m * (d.xy * v0[d.dof] + d.yy * v0[d.dof + 1] - f[d.dof + 1]);
       }
     v_now_valid = false;
+    if (accounting)
+      dashpot_velocities(dashpot_v_now);
+  }
+
+  EnergyAccount
+  TimeIntegrator::energy_account() const
+  {
+    return account;
   }
 
   void
   TimeIntegrator::step(const double time, const double dt)
   {
-    // Work of the source force F(t_n) over the step: dt F . (v_{n-1/2} + v_{n+1/2}) / 2.
-    if (accounting)
-      account.source_work += 0.5 * dt * source.work_rate(time, v.data());
+    // The work of the non-conservative forces G over [t_n, t_n+1] follows
+    // the leapfrog energy identity, dt/2 (G_n + G_n+1) . v_n+1/2.
     apply_dashpots(dt);
     const std::uint32_t n_send = data.cells.n_send, n_owned = data.cells.n_owned;
     double dissipated = op.advance_cells(0, n_send, dt, inverse_mass.data(), u.data(), v.data(), f.data(), accounting);
     exchange.start(u.data());
     dissipated += op.advance_cells(n_send, n_owned, dt, inverse_mass.data(), u.data(), v.data(), f.data(), accounting);
     exchange.finish();
-    if (accounting)
-      account.source_work += 0.5 * dt * source.work_rate(time, v.data());
     add_coupling_forces(time + dt);
-    account.viscous += dissipated;
     v_now_valid = false;
+    if (accounting)
+      {
+        account.viscous += dissipated;
+        account.source_work +=
+          0.5 * dt * (source.work_rate(time, v.data()) + source.work_rate(time + dt, v.data()));
+        std::vector<double> next;
+        dashpot_velocities(next);
+        account.absorbed += 0.5 * dt * dashpot_work(dashpot_v_now, next);
+        dashpot_v_now.swap(next);
+      }
   }
 
   void
@@ -118,15 +160,12 @@ namespace fracas::core
     v_now.resize(v.size());
     for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
       cell_velocity(c, &v_now[dofs_per_cell * std::size_t(c)]);
-    // Dashpot nodes: (m + dt/2 C) v_n = m v_{n-1/2} + dt/2 F_n.
-    for (const auto &d : boundary.dashpots())
+    std::vector<double> dashpot_v;
+    dashpot_velocities(dashpot_v);
+    for (std::size_t k = 0; k < boundary.dashpots().size(); ++k)
       {
-        const double m  = mass[d.dof / dofs_per_cell];
-        const double rx = m * v[d.dof] + half_step * f[d.dof], ry = m * v[d.dof + 1] + half_step * f[d.dof + 1];
-        const double axx = m + half_step * d.xx, ayy = m + half_step * d.yy, axy = half_step * d.xy;
-        const double det = axx * ayy - axy * axy;
-        v_now[d.dof]     = (ayy * rx - axy * ry) / det;
-        v_now[d.dof + 1] = (axx * ry - axy * rx) / det;
+        v_now[boundary.dashpots()[k].dof]     = dashpot_v[2 * k];
+        v_now[boundary.dashpots()[k].dof + 1] = dashpot_v[2 * k + 1];
       }
     v_now_valid = true;
     return v_now;

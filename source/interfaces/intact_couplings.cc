@@ -73,6 +73,19 @@ namespace fracas::interfaces
       return energy;
     }
 
+    /// The spring traction k [u] at quadrature point q.
+    inline void
+    spring_traction(const core::EdgeQuadrature &q, const double k, const unsigned int point, const std::uint8_t *nodes,
+                    const double *um, const double *up, double t[2])
+    {
+      for (unsigned int d = 0; d < 2; ++d)
+        {
+          const double ja = up[2 * nodes[2] + d] - um[2 * nodes[0] + d];
+          const double jb = up[2 * nodes[3] + d] - um[2 * nodes[1] + d];
+          t[d]            = k * ((1 - q.s[point]) * ja + q.s[point] * jb);
+        }
+    }
+
     /// k L = factor * E / h * L of every interface of the batch.
     std::vector<double>
     spring_constants(const Setup &setup, const double factor)
@@ -168,6 +181,16 @@ namespace fracas::interfaces
 
   private:
 
+  public:
+    void
+    traction_change(const std::uint32_t i, const unsigned int q, const double *u, double t[2]) const override
+    {
+      const core::Interfaces &in = setup.data->interfaces;
+      spring_traction(quadrature, k_length[i - setup.batch.begin] / in.length[i], q, &in.nodes[4 * std::size_t(i)],
+                      u + 6 * std::size_t(in.cell_minus[i]), u + 6 * std::size_t(in.cell_plus[i]), t);
+    }
+
+  private:
     double               factor = 100;
     core::EdgeQuadrature quadrature;
     std::vector<double>  k_length;
@@ -339,6 +362,21 @@ namespace fracas::interfaces
     }
 
 
+  public:
+    void
+    traction_change(const std::uint32_t i, const unsigned int q, const double *u, double t[2]) const override
+    {
+      const core::Interfaces &in = setup.data->interfaces;
+      const double *um = u + 6 * std::size_t(in.cell_minus[i]), *up = u + 6 * std::size_t(in.cell_plus[i]);
+      double        spring[2];
+      average_traction(i, um, up, t);
+      spring_traction(quadrature, k_length[i - setup.batch.begin] / in.length[i], q, &in.nodes[4 * std::size_t(i)],
+                      um, up, spring);
+      t[0] += spring[0];
+      t[1] += spring[1];
+    }
+
+  private:
     double               beta   = 4;
     double               lambda = 0, mu = 0;
     core::EdgeQuadrature quadrature;

@@ -42,9 +42,10 @@ namespace fracas::postprocess
       const double strain  = sum(
         simulator.elastic_operator().strain_energy(ti.displacement().data()));
       const double interface = sum(ti.stored_interface_energy());
-      const double viscous   = sum(ti.energy_account().viscous);
-      const double absorbed  = sum(ti.energy_account().absorbed);
-      const double source    = sum(ti.energy_account().source_work);
+      const auto   account   = ti.energy_account();
+      const double viscous   = sum(account.viscous);
+      const double absorbed  = sum(account.absorbed);
+      const double source    = sum(account.source_work);
       const double total     = kinetic + strain + interface;
       if (simulator.step_number() == 0)
         initial_total = total;

@@ -73,7 +73,9 @@ namespace fracas::core
     void
     cell_velocity(std::uint32_t cell, double out[6]) const;
 
-    const EnergyAccount &energy_account() const { return account; }
+    /// The energies that left or entered up to the current step.
+    EnergyAccount
+    energy_account() const;
 
     /// Nodal mass per cell, rho A / 3 (owned and ghost cells) [kg/m].
     const std::vector<double> &nodal_mass() const { return mass; }
@@ -93,6 +95,14 @@ namespace fracas::core
     void
     apply_dashpots(double dt);
 
+    /// v_n at the dashpot nodes (2 per node).
+    void
+    dashpot_velocities(std::vector<double> &out) const;
+
+    /// sum over the dashpot nodes of (a + b)^T C v (v the mid-step velocity).
+    double
+    dashpot_work(const std::vector<double> &a, const std::vector<double> &b) const;
+
     const OfflineData                            &data;
     const ElasticOperator                        &op;
     std::vector<const interfaces::InterfaceLaw *> laws;
@@ -104,6 +114,7 @@ namespace fracas::core
     double                                        half_step = 0;
     bool                                          accounting = false;
     EnergyAccount                                 account;
+    std::vector<double>                           dashpot_v_now; ///< v_n at the dashpot nodes (accounting)
     mutable std::vector<double>                   v_now;
     mutable bool                                  v_now_valid = false;
   };

@@ -84,8 +84,50 @@ namespace fracas::interfaces
     add_stiffness_row_sums(const std::vector<double> &mass,
                            std::vector<double>       &row_sums) const = 0;
 
+    /**
+     * The change of traction (x, y) that the plus side exerts on the minus
+     * side at integration point q of interface i [Pa].
+     */
+    virtual void
+    traction_change(std::uint32_t i, unsigned int q, const double *u, double t[2]) const = 0;
+
+    /// The total traction sigma0 . n + change at point q of interface i [Pa].
+    void
+    total_traction(const std::uint32_t i, const unsigned int q, const double *u, double t[2]) const
+    {
+      traction_change(i, q, u, t);
+      const double nx = setup.data->interfaces.normal[2 * std::size_t(i)];
+      const double ny = setup.data->interfaces.normal[2 * std::size_t(i) + 1];
+      const auto  &s  = setup.initial_stress;
+      t[0] += s[0] * nx + s[2] * ny;
+      t[1] += s[2] * nx + s[1] * ny;
+    }
+
   protected:
     Setup setup;
+  };
+
+  /**
+   * Per-point history of the laws that have one (friction, cohesion): the
+   * jump in the edge's frame, the largest opening and slip reached, damage,
+   * and the energy dissipated there, as structure of arrays over the points
+   * of a batch (points_per_edge per interface). The linear couplings of
+   * intact interfaces keep none: an interface that cannot break has no
+   * history to carry.
+   */
+  struct PointState
+  {
+    std::vector<double> opening, slip;         ///< normal and tangential jump [m]
+    std::vector<double> max_opening, max_slip; ///< history [m]
+    std::vector<double> damage;                ///< D in [0, 1]
+    std::vector<double> dissipated;            ///< energy dissipated at the point [J/m]
+
+    void
+    resize(const std::size_t n_points)
+    {
+      for (auto *v : {&opening, &slip, &max_opening, &max_slip, &damage, &dissipated})
+        v->assign(n_points, 0.0);
+    }
   };
 
   /**
