@@ -7,6 +7,7 @@ packages=(
   libgmsh-dev gmsh # mesh generation through the gmsh C++ API
   cmake ninja-build g++
   numdiff          # comparison of test output at stated tolerances
+  libgtest-dev     # unit tests of the laws
   libxml2-utils    # xmllint, for the output tests
   python3 python3-numpy python3-matplotlib # benchmark plots and analyses in contrib/
 )

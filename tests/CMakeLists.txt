@@ -198,3 +198,11 @@ fracas_test(mesh/save-and-read-back ${CHECK} topology-same --
   ${FRACAS} ${SMALL} --set "Time/End time=0" --set "Mesh/Save mesh as=saved.msh" --output output-save --next
   ${FRACAS} ${SMALL} --set "Time/End time=0" --set Mesh/Source=file --set "Mesh/File name=saved.msh"
   --output output-read-back)
+
+# --- unit tests of the laws (plain C++ + GoogleTest, no deal.II) -------------------
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(laws_test ${CMAKE_CURRENT_SOURCE_DIR}/unit/laws_test.cc)
+target_link_libraries(laws_test fracas_plain GTest::gtest GTest::gtest_main)
+target_compile_options(laws_test PRIVATE -O1 ${FRACAS_EXTRA_FLAGS})
+gtest_discover_tests(laws_test TEST_PREFIX "laws/")

@@ -1,0 +1,46 @@
+#ifndef fracas_laws_fault_point_h
+#define fracas_laws_fault_point_h
+
+#include <fracas/laws/slip_weakening.h>
+
+namespace fracas::laws
+{
+  /// History of one fault integration point.
+  struct FaultPointState
+  {
+    double plastic_slip = 0; ///< slip beyond the elastic-loading spring [m] (signed)
+    double slip_path    = 0; ///< accumulated |slip| that weakens the friction [m]
+    bool   open         = false;
+  };
+
+  /// Total tractions at the point, tension positive [Pa].
+  struct FaultTraction
+  {
+    double normal = 0;
+    double shear  = 0;
+  };
+
+  /**
+   * One point of the main fault, FDEM style (MODEL.md section 3): stiff
+   * elastic-loading springs (normal k_n, shear k_t) before slip, no
+   * cohesion, linear slip-weakening friction on the total normal traction,
+   * zero traction when open, penalty contact when closed. A return mapping:
+   * the trial shear traction tau0 + k_t (jump_t - plastic slip) is capped by
+   * the strength, the excess becomes plastic slip.
+   *
+   * @p opening, @p slip: the jump in the fault frame (normal, tangential) [m];
+   * @p sigma_n0, @p tau0: the initial normal and shear traction [Pa].
+   * Updates @p state and returns the total tractions.
+   */
+  FaultTraction
+  fault_point_traction(const SlipWeakening &friction,
+                       double               normal_stiffness,
+                       double               shear_stiffness,
+                       double               sigma_n0,
+                       double               tau0,
+                       double               opening,
+                       double               slip,
+                       FaultPointState     &state);
+} // namespace fracas::laws
+
+#endif

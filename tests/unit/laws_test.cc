@@ -1,0 +1,97 @@
+// Unit tests of the laws: plain C++, no deal.II, compiles in seconds.
+#include <fracas/laws/depth_stress.h>
+#include <fracas/laws/fault_point.h>
+#include <fracas/laws/slip_weakening.h>
+
+#include <gtest/gtest.h>
+
+using namespace fracas::laws;
+
+namespace
+{
+  // TPV3: f_s = 0.677, f_d = 0.525, D_c = 0.4 m, sigma_n = -120 MPa, tau0 = 70 MPa.
+  const SlipWeakening tpv3{0.677, 0.525, 0.4};
+  constexpr double    sigma_n0 = -120e6, tau0 = 70e6, k = 1e12; // k: stiff elastic loading [Pa/m]
+} // namespace
+
+TEST(SlipWeakening, LinearFromStaticToDynamic)
+{
+  EXPECT_DOUBLE_EQ(tpv3.friction(0.0), 0.677);
+  EXPECT_NEAR(tpv3.friction(0.2), 0.601, 1e-12);
+  EXPECT_DOUBLE_EQ(tpv3.friction(0.4), 0.525);
+  EXPECT_DOUBLE_EQ(tpv3.friction(3.0), 0.525); // residual beyond D_c
+  EXPECT_NEAR(tpv3.strength(0.0, -120e6), 81.24e6, 1e-3);
+  EXPECT_DOUBLE_EQ(tpv3.strength(0.0, 1e6), 0.0); // no strength in tension
+}
+
+TEST(FaultPoint, SticksBelowTheStrength)
+{
+  FaultPointState state;
+  const auto      t = fault_point_traction(tpv3, k, k, sigma_n0, tau0, 0.0, 1e-6, state);
+  EXPECT_NEAR(t.shear, tau0 + k * 1e-6, 1e-6);
+  EXPECT_NEAR(t.normal, sigma_n0, 1e-9);
+  EXPECT_DOUBLE_EQ(state.plastic_slip, 0.0);
+  EXPECT_DOUBLE_EQ(state.slip_path, 0.0);
+}
+
+TEST(FaultPoint, WeakensWithSlipThenResidual)
+{
+  FaultPointState state;
+  // Load past the peak 81.24 MPa: slides at the peak, the excess becomes slip.
+  auto t = fault_point_traction(tpv3, k, k, sigma_n0, tau0, 0.0, 20e-6, state);
+  EXPECT_NEAR(t.shear, 81.24e6, 1e-3);
+  EXPECT_NEAR(state.slip_path, (tau0 + k * 20e-6 - 81.24e6) / k, 1e-15);
+  // Halfway to D_c: the strength is the average of peak and residual.
+  state.slip_path    = 0.2;
+  state.plastic_slip = 0.2;
+  t                  = fault_point_traction(tpv3, k, k, sigma_n0, tau0, 0.0, 0.3, state);
+  EXPECT_NEAR(t.shear, 0.601 * 120e6, 1e-3);
+  // Beyond D_c: the residual f_d (-sigma_n).
+  state.slip_path    = 1.0;
+  state.plastic_slip = 1.0;
+  t                  = fault_point_traction(tpv3, k, k, sigma_n0, tau0, 0.0, 1.1, state);
+  EXPECT_NEAR(t.shear, 0.525 * 120e6, 1e-3);
+}
+
+TEST(FaultPoint, OpensWithoutTractionAndRecontacts)
+{
+  FaultPointState state;
+  // Opening beyond -sigma_n0 / k_n: tensile total normal traction, so open.
+  auto t = fault_point_traction(tpv3, k, k, sigma_n0, tau0, 2e-4, 0.01, state);
+  EXPECT_TRUE(state.open);
+  EXPECT_DOUBLE_EQ(t.normal, 0.0);
+  EXPECT_DOUBLE_EQ(t.shear, 0.0);
+  // Closed again at the same slip: shear restarts from zero, contact by penalty.
+  t = fault_point_traction(tpv3, k, k, sigma_n0, tau0, -1e-6, 0.01, state);
+  EXPECT_FALSE(state.open);
+  EXPECT_NEAR(t.normal, sigma_n0 - k * 1e-6, 1e-3);
+  EXPECT_NEAR(t.shear, 0.0, 1e-3);
+  EXPECT_GT(state.slip_path, 0.0); // the slip while open counts for weakening
+}
+
+TEST(DepthStress, TwoKilometresSOne)
+{
+  const DepthState s = depth_state(DepthParameters{});
+  EXPECT_NEAR(s.sigma_yy / 1e6, -33.32, 0.005);
+  EXPECT_NEAR(s.sigma_xy / 1e6, 13.33, 0.005);
+  EXPECT_NEAR(s.sigma_xx / 1e6, -17.93, 0.005);
+  EXPECT_NEAR(s.sigma_1 / 1e6, -41.01, 0.005);
+  EXPECT_NEAR(s.sigma_2 / 1e6, -10.24, 0.005);
+  EXPECT_NEAR(s.critical_slip, 0.450, 0.0005);
+  EXPECT_NEAR(s.r0, 1194, 0.5);
+  EXPECT_NEAR(s.shear_cohesion / 1e6, 29.5, 0.05);
+  // By hand: tau_p - tau_r = 13.328 MPa, tau0 - tau_r = 6.664 MPa;
+  // L_c = 1.25 / pi * 13.328e6 * 30e9 * 0.4502 / 6.664e6^2 = 1612 m,
+  // Griffith 4 * 30e9 * 3e6 / (pi * 0.75 * 6.664e6^2) = 3440 m.
+  EXPECT_NEAR(s.nucleation_length, 1612, 2);
+  EXPECT_NEAR(s.griffith_length, 3440, 2);
+}
+
+TEST(DepthStress, TenKilometres)
+{
+  DepthParameters p;
+  p.depth            = 10000;
+  const DepthState s = depth_state(p);
+  EXPECT_NEAR(s.critical_slip, 0.090, 0.0005);
+  EXPECT_NEAR(s.r0, 47.8, 0.05);
+}
