@@ -57,7 +57,7 @@ namespace fracas
                                                      core::dofs_per_cell);
     setup_interface_laws();
     setup_source();
-    std::vector<const interfaces::InterfaceLaw *> law_pointers;
+    std::vector<interfaces::InterfaceLaw *> law_pointers;
     for (const auto &law : laws)
       law_pointers.push_back(law.get());
     time_integrator = std::make_unique<core::TimeIntegrator>(offline,

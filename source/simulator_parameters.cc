@@ -5,6 +5,7 @@
 
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
+#include <fracas/interfaces/fault_law.h>
 #include <fracas/interfaces/registry.h>
 #include <fracas/simulator.h>
 
@@ -52,6 +53,11 @@ namespace fracas
         "Integration points per interface: 1 (midpoint) or 2 (Gauss) [-]. With 1, "
         "a jump that changes sign along the edge is not resisted.");
       interfaces::Registry::declare_parameters(prm);
+      prm.declare_entry("Fault law", "none",
+                        Patterns::Selection("none|" + interfaces::FaultLawRegistry::names()),
+                        "The law of the main fault's interfaces; `none': glued by the Coupling." +
+                          interfaces::FaultLawRegistry::documentation());
+      interfaces::FaultLawRegistry::declare_parameters(prm);
       prm.leave_subsection();
     }
 
@@ -265,6 +271,17 @@ namespace fracas
         prm.enter_subsection(coupling_name);
         laws.back()->parse_parameters(prm);
         prm.leave_subsection();
+      }
+    const std::string fault_law_name = prm.get("Fault law");
+    fault_law_                       = nullptr;
+    if (fault_law_name != "none")
+      {
+        auto law = interfaces::FaultLawRegistry::create(fault_law_name, "Interfaces/Fault law");
+        prm.enter_subsection(fault_law_name);
+        law->parse_parameters(prm);
+        prm.leave_subsection();
+        fault_law_ = law.get();
+        laws[static_cast<unsigned>(core::InterfaceKind::fault)] = std::move(law);
       }
     prm.leave_subsection();
 

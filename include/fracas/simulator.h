@@ -15,6 +15,7 @@
 #include <fracas/core/point_source.h>
 #include <fracas/core/time_integrator.h>
 #include <fracas/initial_stress/interface.h>
+#include <fracas/interfaces/fault_law.h>
 #include <fracas/interfaces/interface_law.h>
 #include <fracas/mesh/discretization.h>
 #include <fracas/postprocess/interface.h>
@@ -126,6 +127,12 @@ namespace fracas
     {
       return sigma0;
     }
+    /// The main fault's law, or nullptr if the fault is glued.
+    const interfaces::FaultLaw *
+    fault_law() const
+    {
+      return fault_law_;
+    }
     dealii::ConditionalOStream &
     log() const
     {
@@ -162,6 +169,7 @@ namespace fracas
     std::string                                            coupling_name;
     unsigned int                                           points_per_edge = 2;
     std::vector<std::unique_ptr<interfaces::InterfaceLaw>> laws;
+    const interfaces::FaultLaw                         *fault_law_ = nullptr;
 
     std::map<unsigned, core::BoundaryType>     boundary_types;
     double                                     boundary_penalty_factor = 100;

@@ -5,7 +5,7 @@
 namespace fracas::core
 {
   TimeIntegrator::TimeIntegrator(const OfflineData &data, const ElasticOperator &op,
-                                 const std::vector<const interfaces::InterfaceLaw *> &laws,
+                                 const std::vector<interfaces::InterfaceLaw *> &laws,
                                  const BoundaryConditions &boundary, const PointSource &source,
                                  GhostExchange &exchange, const double density)
     : data(data)
@@ -31,8 +31,8 @@ namespace fracas::core
   TimeIntegrator::add_coupling_forces(const double time)
   {
     std::fill(f.begin() + dofs_per_cell * std::size_t(data.cells.n_owned), f.end(), 0.0);
-    for (const auto *law : laws)
-      law->add_forces(u.data(), f.data());
+    for (auto *law : laws)
+      law->add_forces(u.data(), f.data(), time);
     boundary.add_penalty_forces(u.data(), f.data());
     source.add_force(time, f.data());
   }

@@ -152,7 +152,7 @@ namespace fracas::interfaces
     }
 
     void
-    add_forces(const double *u, double *force) const override
+    add_forces(const double *u, double *force, double) override
     {
       for_each_interface(*setup.data, setup.batch, u, force, kernel());
     }
@@ -275,7 +275,7 @@ namespace fracas::interfaces
     }
 
     void
-    add_forces(const double *u, double *force) const override
+    add_forces(const double *u, double *force, double) override
     {
       for_each_interface(*setup.data, setup.batch, u, force, kernel());
     }

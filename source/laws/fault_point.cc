@@ -26,6 +26,7 @@ namespace fracas::laws
     state.open           = false;
     const double trial    = tau0 + shear_stiffness * (slip - state.plastic_slip);
     const double strength = friction.strength(state.slip_path, t.normal);
+    t.trial               = trial;
     if (std::abs(trial) <= strength)
       {
         t.shear = trial; // stick: the elastic-loading part
@@ -37,7 +38,8 @@ namespace fracas::laws
     const double increment = (std::abs(trial) - strength) / shear_stiffness;
     state.plastic_slip += sign * increment;
     state.slip_path += increment;
-    t.shear = sign * strength;
+    t.shear   = sign * strength;
+    t.sliding = true;
     return t;
   }
 } // namespace fracas::laws

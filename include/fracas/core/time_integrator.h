@@ -37,7 +37,7 @@ namespace fracas::core
   public:
     TimeIntegrator(const OfflineData                                   &data,
                    const ElasticOperator                               &op,
-                   const std::vector<const interfaces::InterfaceLaw *> &laws,
+                   const std::vector<interfaces::InterfaceLaw *> &laws,
                    const BoundaryConditions                            &boundary,
                    const PointSource                                   &source,
                    GhostExchange                                       &exchange,
@@ -105,7 +105,7 @@ namespace fracas::core
 
     const OfflineData                            &data;
     const ElasticOperator                        &op;
-    std::vector<const interfaces::InterfaceLaw *> laws;
+    std::vector<interfaces::InterfaceLaw *> laws;
     const BoundaryConditions                     &boundary;
     const PointSource                            &source;
     GhostExchange                                &exchange;

@@ -66,7 +66,7 @@ namespace fracas::interfaces
     /// Adds the interface forces of the batch at displacement u (6 per cell,
     /// ghosts included).
     virtual void
-    add_forces(const double *u, double *force) const = 0;
+    add_forces(const double *u, double *force, double time) = 0;
 
     /**
      * The energy stored in the interfaces of the batch whose minus cell is

@@ -16,8 +16,10 @@ namespace fracas::laws
   /// Total tractions at the point, tension positive [Pa].
   struct FaultTraction
   {
-    double normal = 0;
-    double shear  = 0;
+    double normal  = 0;
+    double shear   = 0;
+    double trial   = 0;     ///< the uncapped trial shear traction [Pa]
+    bool   sliding = false; ///< the trial reached the strength: the point slides
   };
 
   /**

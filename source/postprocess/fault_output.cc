@@ -1,0 +1,224 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <fracas/base/input_error.h>
+#include <fracas/base/parameters.h>
+#include <fracas/postprocess/interface.h>
+#include <fracas/simulator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace fracas::postprocess
+{
+  using namespace dealii;
+
+  /**
+   * The main fault's output (needs Interfaces/Fault law): receivers,
+   * slip-rate field, rupture times, final slip, and statistics columns. All
+   * in fault/ of the output directory; slip is u(+y) - u(-y) along +x beyond
+   * the elastic-loading spring, tractions total, tension positive.
+   */
+  class FaultOutput : public Interface
+  {
+  public:
+    static void
+    declare_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry("Receivers", "3000, 6000, 9000, 12000", Patterns::List(Patterns::Double()),
+                        "x of the fault receivers [m]: the nearest fault integration point records.");
+      prm.declare_entry("Every n steps", "1", Patterns::Integer(1), "Receivers record every n-th step [-].");
+      prm.declare_entry("Slip rate field interval", "0.05", Patterns::Double(0),
+                        "Time between rows of fault/slip_rate_xt.csv [s]; 0: none.");
+    }
+
+    void
+    parse_parameters(ParameterHandler &prm) override
+    {
+      receiver_x.clear();
+      for (const std::string &x : Utilities::split_string_list(prm.get("Receivers")))
+        receiver_x.push_back(Utilities::string_to_double(x));
+      every          = prm.get_integer("Every n steps");
+      field_interval = prm.get_double("Slip rate field interval");
+    }
+
+    bool
+    needs_every_step() const override
+    {
+      return true;
+    }
+
+    void
+    initialize(const Simulator &simulator) override
+    {
+      require(simulator.fault_law() != nullptr,
+              "Postprocessors/List of postprocessors: `fault' needs Interfaces/Fault law (not `none').");
+      const auto    &pts  = simulator.fault_law()->points();
+      const MPI_Comm comm = simulator.communicator();
+      rank                = Utilities::MPI::this_mpi_process(comm);
+      mine.clear();
+      for (const double xr : receiver_x)
+        {
+          // The nearest reported point; ties to the lowest rank.
+          double best = std::numeric_limits<double>::max();
+          int    index = -1;
+          for (std::size_t p = 0; p < pts.x.size(); ++p)
+            if (pts.reported[p] && std::abs(pts.x[p] - xr) < best)
+              {
+                best  = std::abs(pts.x[p] - xr);
+                index = p;
+              }
+          struct
+          {
+            double distance;
+            int    rank;
+          } local{best, int(rank)}, global{};
+          MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm);
+          mine.push_back(global.rank == int(rank) ? index : -1);
+        }
+      dir = simulator.output_directory() + "/fault";
+      if (rank == 0)
+        {
+          std::filesystem::create_directories(dir);
+          std::ofstream(dir + "/receivers.csv") << "t,x,slip,slip_rate,shear_traction,normal_traction\n";
+          if (field_interval > 0)
+            std::ofstream(dir + "/slip_rate_xt.csv") << "t,x,slip_rate\n";
+        }
+      next_field = 0;
+      after_step(simulator);
+    }
+
+    void
+    after_step(const Simulator &simulator) override
+    {
+      const auto &pts = simulator.fault_law()->points();
+      if (simulator.step_number() % every == 0)
+        for (std::size_t r = 0; r < mine.size(); ++r)
+          if (mine[r] >= 0)
+            {
+              const std::size_t p = mine[r];
+              buffer.insert(buffer.end(), {simulator.time(), receiver_x[r], pts.slip[p], pts.slip_rate[p],
+                                           pts.shear[p], pts.normal[p]});
+            }
+      if (field_interval > 0 && simulator.time() >= next_field - 1e-6 * simulator.time_step())
+        {
+          for (std::size_t p = 0; p < pts.x.size(); ++p)
+            if (pts.reported[p])
+              field.insert(field.end(), {simulator.time(), pts.x[p], pts.slip_rate[p]});
+          next_field += field_interval;
+        }
+    }
+
+    std::string
+    execute(const Simulator &simulator, Statistics &statistics) override
+    {
+      flush(simulator);
+      const auto &pts = simulator.fault_law()->points();
+      double      front[2] = {std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()};
+      double      max_rate = 0, moment = 0;
+      for (std::size_t p = 0; p < pts.x.size(); ++p)
+        if (pts.reported[p])
+          {
+            if (!std::isnan(pts.time_peak[p]))
+              {
+                front[0] = std::min(front[0], pts.x[p]);
+                front[1] = std::max(front[1], pts.x[p]);
+              }
+            max_rate = std::max(max_rate, std::abs(pts.slip_rate[p]));
+            moment += simulator.material().mu() * pts.slip[p] * pts.weight[p];
+          }
+      const MPI_Comm comm = simulator.communicator();
+      front[0]            = Utilities::MPI::min(front[0], comm);
+      front[1]            = Utilities::MPI::max(front[1], comm);
+      max_rate            = Utilities::MPI::max(max_rate, comm);
+      moment              = Utilities::MPI::sum(moment, comm);
+      const bool started  = front[0] <= front[1];
+      statistics.add("rupture_front_left", started ? front[0] : 0.0);
+      statistics.add("rupture_front_right", started ? front[1] : 0.0);
+      statistics.add("max_slip_rate", max_rate);
+      statistics.add("seismic_moment", moment);
+      std::ostringstream line;
+      line.precision(4);
+      line << "rupture " << (started ? front[0] : 0.0) << " .. " << (started ? front[1] : 0.0)
+           << " m, max slip rate " << max_rate << " m/s";
+      return line.str();
+    }
+
+    void
+    finalize(const Simulator &simulator) override
+    {
+      flush(simulator);
+      const auto         &pts = simulator.fault_law()->points();
+      std::vector<double> rows;
+      for (std::size_t p = 0; p < pts.x.size(); ++p)
+        if (pts.reported[p])
+          rows.insert(rows.end(), {pts.x[p], pts.time_peak[p], pts.time_rate[p], pts.slip[p]});
+      const auto all = Utilities::MPI::gather(simulator.communicator(), rows, 0);
+      if (rank != 0)
+        return;
+      std::vector<std::array<double, 4>> sorted;
+      for (const auto &part : all)
+        for (std::size_t k = 0; k + 4 <= part.size(); k += 4)
+          sorted.push_back({{part[k], part[k + 1], part[k + 2], part[k + 3]}});
+      std::sort(sorted.begin(), sorted.end());
+      std::ofstream times(dir + "/rupture_time.csv"), slip(dir + "/final_slip.csv");
+      times << "x,t_peak_strength,t_slip_rate\n" << std::setprecision(10);
+      slip << "x,slip\n" << std::setprecision(10);
+      for (const auto &r : sorted)
+        {
+          times << r[0] << "," << r[1] << "," << r[2] << "\n";
+          slip << r[0] << "," << r[3] << "\n";
+        }
+    }
+
+  private:
+    /// Gathers the buffered rows on rank 0 and appends them.
+    void
+    flush(const Simulator &simulator)
+    {
+      append(simulator, buffer, 6, "/receivers.csv");
+      if (field_interval > 0)
+        append(simulator, field, 3, "/slip_rate_xt.csv");
+    }
+
+    void
+    append(const Simulator &simulator, std::vector<double> &rows, const unsigned int width, const std::string &name)
+    {
+      const auto all = Utilities::MPI::gather(simulator.communicator(), rows, 0);
+      rows.clear();
+      if (rank != 0)
+        return;
+      std::vector<std::vector<double>> sorted;
+      for (const auto &part : all)
+        for (std::size_t k = 0; k + width <= part.size(); k += width)
+          sorted.emplace_back(part.begin() + k, part.begin() + k + width);
+      std::sort(sorted.begin(), sorted.end());
+      std::ofstream out(dir + name, std::ios::app);
+      out << std::setprecision(10);
+      for (const auto &r : sorted)
+        for (unsigned int c = 0; c < width; ++c)
+          out << r[c] << (c + 1 < width ? "," : "\n");
+    }
+
+    std::vector<double> receiver_x;
+    unsigned int        every          = 1;
+    double              field_interval = 0.05, next_field = 0;
+    std::vector<int>    mine;
+    std::vector<double> buffer, field;
+    std::string         dir;
+    unsigned int        rank = 0;
+  };
+
+  FRACAS_REGISTER_POSTPROCESSOR(FaultOutput,
+                                "fault",
+                                "The main fault: fault/receivers.csv (t,x,slip,slip_rate,shear_traction,"
+                                "normal_traction), fault/slip_rate_xt.csv, fault/rupture_time.csv "
+                                "(x,t_peak_strength,t_slip_rate), fault/final_slip.csv; statistics columns "
+                                "rupture_front_left/right [m], max_slip_rate [m/s], seismic_moment [N].")
+} // namespace fracas::postprocess
