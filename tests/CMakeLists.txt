@@ -206,3 +206,17 @@ add_executable(laws_test ${CMAKE_CURRENT_SOURCE_DIR}/unit/laws_test.cc)
 target_link_libraries(laws_test fracas_plain GTest::gtest GTest::gtest_main)
 target_compile_options(laws_test PRIVATE -O1 ${FRACAS_EXTRA_FLAGS})
 gtest_discover_tests(laws_test TEST_PREFIX "laws/")
+
+# --- main fault: TPV3-2D against SEM2DPACK ------------------------------------------
+# h = 100 m on the fault, SIPG bulk, penalty fault (elastic loading 100 E/h),
+# 2 ranks, ~25 s. Tolerances set from the convergence study of issue 4
+# (h = 200 / 100 / 50 m: see the closing note and benchmarks/accuracy-vs-cost):
+# the h = 100 m figures were 0.71 % (rupture time RMS, of the mean 2.51 s),
+# 6.0 % (slip-rate RMS at 3-12 km, of the peak), 2.8 % (slip RMS, of the final
+# slip), 0.013 s (symmetry RMS); the limits are about 20 % above.
+set(TPV3_REFERENCE ${CMAKE_SOURCE_DIR}/../shared/reference/tpv3-2d)
+fracas_test(fault/tpv3-2d-run ${MPI2} ${FRACAS} ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm --output output-tpv3-2d)
+set_tests_properties(fault/tpv3-2d-run PROPERTIES PROCESSORS 2)
+fracas_test(fault/tpv3-2d ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tpv3_compare.py output-tpv3-2d
+  ${TPV3_REFERENCE} --max-rupture-rms 0.85 --max-rate-rms 7.5 --max-slip-rms 3.5 --max-symmetry-rms 0.016)
+set_tests_properties(fault/tpv3-2d PROPERTIES DEPENDS fault/tpv3-2d-run)
