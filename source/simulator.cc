@@ -42,7 +42,6 @@ namespace fracas
       discretization_->clear_face_tags();
     }
     print_offline_summary();
-    initial_stress_model->initialize(material_);
     sigma0 = initial_stress_model->stress();
     if (pcout.is_active())
       initial_stress_model->print(pcout.get_stream());

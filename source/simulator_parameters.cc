@@ -302,6 +302,16 @@ namespace fracas
     initial_stress_model->parse_parameters(prm);
     prm.leave_subsection();
     prm.leave_subsection();
+    initial_stress_model->initialize(material_);
+    length_scale = 1.0;
+    if (discretization_->length_unit() == "R_0")
+      {
+        length_scale = initial_stress_model->process_zone_size();
+        require(length_scale > 0,
+                "Mesh/Length unit = R_0: needs an initial stress model that defines R_0 "
+                "(Initial stress/Model = depth), not `" + model + "'.");
+        discretization_->scale_lengths(length_scale);
+      }
 
     prm.enter_subsection("Initial conditions");
     parse_function(prm, "Displacement", initial_displacement);

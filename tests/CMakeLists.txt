@@ -220,3 +220,9 @@ set_tests_properties(fault/tpv3-2d-run PROPERTIES PROCESSORS 2)
 fracas_test(fault/tpv3-2d ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tpv3_compare.py output-tpv3-2d
   ${TPV3_REFERENCE} --max-rupture-rms 0.85 --max-rate-rms 7.5 --max-slip-rms 3.5 --max-symmetry-rms 0.016)
 set_tests_properties(fault/tpv3-2d PROPERTIES DEPENDS fault/tpv3-2d-run)
+
+# Lengths in units of R_0 of the depth model (2 km, S = 1: R_0 = 1194 m), and
+# the depth model's figures (sigma0, D_c, R_0, L_c, C_II^p).
+fracas_test(fault/depth-model-r0-units ${CHECK} figures --expected ${CMAKE_CURRENT_SOURCE_DIR}/mesh/depth-r0.expected
+  --select "^(Mesh:|Mesh check: fault|Interfaces|Initial stress|Depth model)" --rtol 1e-6
+  -- ${FRACAS} ${CMAKE_CURRENT_SOURCE_DIR}/depth-r0.prm --output output-depth-r0)

@@ -127,6 +127,12 @@ namespace fracas
     {
       return sigma0;
     }
+    /// Metres per length unit of the Mesh and Postprocessors sections (1, or R_0).
+    double
+    length_unit() const
+    {
+      return length_scale;
+    }
     /// The main fault's law, or nullptr if the fault is glued.
     const interfaces::FaultLaw *
     fault_law() const
@@ -175,6 +181,7 @@ namespace fracas
     double                                     boundary_penalty_factor = 100;
     double                                     damping_fraction        = 0;
     std::unique_ptr<initial_stress::Interface> initial_stress_model;
+    double                                     length_scale = 1;
     std::array<double, 3>                      sigma0 = {{0, 0, 0}};
     SourceParameters                           source_parameters;
     core::PointSource                          source;

@@ -63,6 +63,12 @@ namespace fracas::initial_stress
       return {{state.sigma_xx, state.sigma_yy, state.sigma_xy}};
     }
 
+    double
+    process_zone_size() const override
+    {
+      return state.r0;
+    }
+
     void
     print(std::ostream &out) const override
     {

@@ -39,6 +39,10 @@ namespace fracas::mesh
       "The gmsh mesh file for Source = file. Curves of the physical group named "
       "`fault' are the main fault, of `S0' the energy surface; every other "
       "physical curve group is outer boundary, its tag the boundary id.");
+    prm.declare_entry("Length unit", "m", Patterns::Selection("m|R_0"),
+                      "Unit of the lengths in Mesh/Rectangle and of the positions in the "
+                      "postprocessors (fault receivers, stations): metres, or R_0 of the depth "
+                      "model (Initial stress/Model = depth), as in the paper's figures.");
     prm.declare_entry("Save mesh as", "", Patterns::FileName(Patterns::FileName::output),
                       "For Source = rectangle: also write the generated mesh to this gmsh file "
                       "(with the physical groups that Source = file reads back); empty: do not.");
@@ -107,6 +111,7 @@ namespace fracas::mesh
     source    = prm.get("Source");
     file_name = prm.get("File name");
     save_as   = prm.get("Save mesh as");
+    unit      = prm.get("Length unit");
     prm.enter_subsection("Rectangle");
     RectangleGeometry &g = rectangle;
     g.x_min              = prm.get_double("x min");
@@ -245,6 +250,15 @@ namespace fracas::mesh
       return count;
     }
   } // namespace
+
+  void
+  Discretization::scale_lengths(const double s)
+  {
+    RectangleGeometry &g = rectangle;
+    for (double *length : {&g.x_min, &g.x_max, &g.y_min, &g.y_max, &g.fault_length, &g.s0_half_length,
+                           &g.s0_half_width, &g.h_fault, &g.h_far, &g.band_half_width})
+      *length *= s;
+  }
 
   void
   Discretization::clear_face_tags()

@@ -62,6 +62,8 @@ namespace fracas::postprocess
       const auto    &pts  = simulator.fault_law()->points();
       const MPI_Comm comm = simulator.communicator();
       rank                = Utilities::MPI::this_mpi_process(comm);
+      for (double &x : receiver_x)
+        x *= simulator.length_unit();
       mine.clear();
       for (const double xr : receiver_x)
         {

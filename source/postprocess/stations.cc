@@ -66,6 +66,9 @@ namespace fracas::postprocess
     initialize(const Simulator &simulator) override
     {
       const MPI_Comm comm = simulator.communicator();
+      for (auto &point : points)
+        for (double &coordinate : point)
+          coordinate *= simulator.length_unit();
       for (std::size_t s = 0; s < points.size(); ++s)
         {
           core::PointSource locator; // reuses the barycentric search

@@ -38,6 +38,13 @@ namespace fracas::initial_stress
     virtual std::array<double, 3>
     stress() const = 0;
 
+    /// R_0 of the model [m] if it defines one, else 0 (for Mesh/Length unit = R_0).
+    virtual double
+    process_zone_size() const
+    {
+      return 0;
+    }
+
     /// Prints sigma0 and what the model derives from it.
     virtual void
     print(std::ostream &out) const;

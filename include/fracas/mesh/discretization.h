@@ -69,6 +69,17 @@ namespace fracas::mesh
       return mesh_report;
     }
 
+    /// `m' or `R_0' (Mesh/Length unit).
+    const std::string &
+    length_unit() const
+    {
+      return unit;
+    }
+
+    /// Multiplies every length of the generated rectangle by @p metres_per_unit.
+    void
+    scale_lengths(double metres_per_unit);
+
     const RectangleGeometry &
     geometry() const
     {
@@ -92,6 +103,7 @@ namespace fracas::mesh
     std::string       source;
     std::string       file_name;
     std::string       save_as;
+    std::string       unit = "m";
     RectangleGeometry rectangle;
     MeshReport        mesh_report;
     unsigned long     partition_faces = 0;
