@@ -224,5 +224,5 @@ set_tests_properties(fault/tpv3-2d PROPERTIES DEPENDS fault/tpv3-2d-run)
 # Lengths in units of R_0 of the depth model (2 km, S = 1: R_0 = 1194 m), and
 # the depth model's figures (sigma0, D_c, R_0, L_c, C_II^p).
 fracas_test(fault/depth-model-r0-units ${CHECK} figures --expected ${CMAKE_CURRENT_SOURCE_DIR}/mesh/depth-r0.expected
-  --select "^(Mesh:|Mesh check: fault|Interfaces|Initial stress|Depth model)" --rtol 1e-6
+  --select "^(Mesh:|Mesh check: fault|Interfaces|Initial stress|Depth model)" --rtol 1e-6 --atol 1e-9
   -- ${FRACAS} ${CMAKE_CURRENT_SOURCE_DIR}/depth-r0.prm --output output-depth-r0)

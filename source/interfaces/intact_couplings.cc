@@ -6,6 +6,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <fracas/core/edge_quadrature.h>
+#include <fracas/interfaces/springs.h>
 #include <fracas/interfaces/registry.h>
 
 #include <cmath>
@@ -18,73 +19,32 @@ namespace fracas::interfaces
   namespace
   {
     /**
-     * Forces of the spring traction t = k [u] along the edge, k L given per
-     * interface: integrated with the edge quadrature on the linear jump.
-     * Returns the stored energy 1/2 int k |jump|^2 if asked.
+     * A linear law written as a per-interface kernel, Derived::kernel(): the
+     * batch loop and the probed stiffness bound come from it.
      */
-    inline void
-    add_spring_forces(const core::EdgeQuadrature &q,
-                      const double                k_length,
-                      const std::uint8_t         *nodes,
-                      const double               *um,
-                      const double               *up,
-                      double                     *fm,
-                      double                     *fp)
+    template <typename Derived>
+    class KernelLaw : public InterfaceLaw
     {
-      const unsigned int ma = 2 * nodes[0], mb = 2 * nodes[1];
-      const unsigned int pa = 2 * nodes[2], pb = 2 * nodes[3];
-      for (unsigned int d = 0; d < 2; ++d)
-        {
-          const double ja = up[pa + d] - um[ma + d];
-          const double jb = up[pb + d] - um[mb + d];
-          double       fa = 0, fb = 0;
-          for (unsigned int k = 0; k < q.n; ++k)
-            {
-              const double t =
-                q.w[k] * k_length * ((1 - q.s[k]) * ja + q.s[k] * jb);
-              fa += (1 - q.s[k]) * t;
-              fb += q.s[k] * t;
-            }
-          fm[ma + d] += fa;
-          fm[mb + d] += fb;
-          fp[pa + d] -= fa;
-          fp[pb + d] -= fb;
-        }
-    }
+    public:
+      void
+      add_forces(const double *u, double *force, double) override
+      {
+        for_each_interface(*setup.data, setup.batch, u, force, derived().kernel());
+      }
 
-    inline double
-    spring_energy(const core::EdgeQuadrature &q,
-                  const double                k_length,
-                  const std::uint8_t         *nodes,
-                  const double               *um,
-                  const double               *up)
-    {
-      double energy = 0;
-      for (unsigned int d = 0; d < 2; ++d)
-        {
-          const double ja = up[2 * nodes[2] + d] - um[2 * nodes[0] + d];
-          const double jb = up[2 * nodes[3] + d] - um[2 * nodes[1] + d];
-          for (unsigned int k = 0; k < q.n; ++k)
-            {
-              const double j = (1 - q.s[k]) * ja + q.s[k] * jb;
-              energy += 0.5 * q.w[k] * k_length * j * j;
-            }
-        }
-      return energy;
-    }
+      void
+      add_stiffness_row_sums(const std::vector<double> &mass, std::vector<double> &row_sums) const override
+      {
+        add_probed_row_sums(*setup.data, setup.batch, mass, row_sums, derived().kernel());
+      }
 
-    /// The spring traction k [u] at quadrature point q.
-    inline void
-    spring_traction(const core::EdgeQuadrature &q, const double k, const unsigned int point, const std::uint8_t *nodes,
-                    const double *um, const double *up, double t[2])
-    {
-      for (unsigned int d = 0; d < 2; ++d)
-        {
-          const double ja = up[2 * nodes[2] + d] - um[2 * nodes[0] + d];
-          const double jb = up[2 * nodes[3] + d] - um[2 * nodes[1] + d];
-          t[d]            = k * ((1 - q.s[point]) * ja + q.s[point] * jb);
-        }
-    }
+    private:
+      const Derived &
+      derived() const
+      {
+        return static_cast<const Derived &>(*this);
+      }
+    };
 
     /// k L = factor * E / h * L of every interface of the batch.
     std::vector<double>
@@ -101,8 +61,10 @@ namespace fracas::interfaces
 
 
   /// The FDEM joint: traction = k [u], k = factor * E / h.
-  class Penalty : public InterfaceLaw
+  class Penalty : public KernelLaw<Penalty>
   {
+    friend class KernelLaw<Penalty>;
+
   private:
     auto
     kernel() const
@@ -151,12 +113,6 @@ namespace fracas::interfaces
       k_length   = spring_constants(s, factor);
     }
 
-    void
-    add_forces(const double *u, double *force, double) override
-    {
-      for_each_interface(*setup.data, setup.batch, u, force, kernel());
-    }
-
     double
     stored_energy(const double *u) const override
     {
@@ -170,13 +126,6 @@ namespace fracas::interfaces
                                   u + 6 * std::size_t(in.cell_minus[i]),
                                   u + 6 * std::size_t(in.cell_plus[i]));
       return energy;
-    }
-
-    void
-    add_stiffness_row_sums(const std::vector<double> &mass,
-                           std::vector<double>       &row_sums) const override
-    {
-      add_probed_row_sums(*setup.data, setup.batch, mass, row_sums, kernel());
     }
 
   private:
@@ -202,8 +151,10 @@ namespace fracas::interfaces
    * two cells, the symmetry term and a penalty beta E / h. Consistent: no
    * artificial compliance, the exact solution satisfies it.
    */
-  class InteriorPenalty : public InterfaceLaw
+  class InteriorPenalty : public KernelLaw<InteriorPenalty>
   {
+    friend class KernelLaw<InteriorPenalty>;
+
   private:
     auto
     kernel() const
@@ -274,12 +225,6 @@ namespace fracas::interfaces
       mu         = s.material.mu();
     }
 
-    void
-    add_forces(const double *u, double *force, double) override
-    {
-      for_each_interface(*setup.data, setup.batch, u, force, kernel());
-    }
-
     double
     stored_energy(const double *u) const override
     {
@@ -304,13 +249,6 @@ namespace fracas::interfaces
               quadrature, k_length[i - setup.batch.begin], nodes, um, up);
           }
       return energy;
-    }
-
-    void
-    add_stiffness_row_sums(const std::vector<double> &mass,
-                           std::vector<double>       &row_sums) const override
-    {
-      add_probed_row_sums(*setup.data, setup.batch, mass, row_sums, kernel());
     }
 
   private:

@@ -8,6 +8,7 @@
 #include <fracas/base/parameters.h>
 #include <fracas/core/edge_quadrature.h>
 #include <fracas/interfaces/fault_law.h>
+#include <fracas/interfaces/springs.h>
 #include <fracas/laws/fault_point.h>
 
 #include <algorithm>
@@ -256,7 +257,6 @@ namespace fracas::interfaces
           const double nx = in.normal[2 * i], ny = in.normal[2 * i + 1], tx = ny, ty = -nx;
           const double ja[2] = {u[pl + 2 * nodes[2]] - u[m + 2 * nodes[0]], u[pl + 2 * nodes[2] + 1] - u[m + 2 * nodes[0] + 1]};
           const double jb[2] = {u[pl + 2 * nodes[3]] - u[m + 2 * nodes[1]], u[pl + 2 * nodes[3] + 1] - u[m + 2 * nodes[1] + 1]};
-          const double k_length = stiffness[b] * in.length[i];
           for (unsigned int q = 0; q < quadrature.n; ++q)
             {
               const std::size_t p = b * quadrature.n + q;
@@ -279,7 +279,6 @@ namespace fracas::interfaces
               force[pl + 2 * nodes[3] + 1] -= s * fy;
               record(p, t, time, rate_dt);
             }
-          (void)k_length;
         }
       previous_time = time;
     }
@@ -322,24 +321,8 @@ namespace fracas::interfaces
       const core::Interfaces &in = setup.data->interfaces;
       add_probed_row_sums(*setup.data, setup.batch, mass, row_sums,
                           [&](std::uint32_t i, const double *um, const double *up, double *fm, double *fp) {
-                            const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
-                            const double k_length = stiffness[i - setup.batch.begin] * in.length[i];
-                            for (unsigned int d = 0; d < 2; ++d)
-                              {
-                                const double ja = up[2 * nodes[2] + d] - um[2 * nodes[0] + d];
-                                const double jb = up[2 * nodes[3] + d] - um[2 * nodes[1] + d];
-                                double       fa = 0, fb = 0;
-                                for (unsigned int q = 0; q < quadrature.n; ++q)
-                                  {
-                                    const double t = quadrature.w[q] * k_length * ((1 - quadrature.s[q]) * ja + quadrature.s[q] * jb);
-                                    fa += (1 - quadrature.s[q]) * t;
-                                    fb += quadrature.s[q] * t;
-                                  }
-                                fm[2 * nodes[0] + d] += fa;
-                                fm[2 * nodes[1] + d] += fb;
-                                fp[2 * nodes[2] + d] -= fa;
-                                fp[2 * nodes[3] + d] -= fb;
-                              }
+                            add_spring_forces(quadrature, stiffness[i - setup.batch.begin] * in.length[i],
+                                              &in.nodes[4 * std::size_t(i)], um, up, fm, fp);
                           });
     }
 
