@@ -281,6 +281,10 @@ namespace fracas
         law->parse_parameters(prm);
         prm.leave_subsection();
         fault_law_ = law.get();
+        require(points_per_edge == 2,
+                "Interfaces/Points per edge = 1 with Interfaces/Fault law = " + fault_law_name +
+                  ": the fault needs 2; with the midpoint alone a slip that changes sign along an edge "
+                  "is unresisted (TPV3-2D came out 125-140 % off in rupture time).");
         laws[static_cast<unsigned>(core::InterfaceKind::fault)] = std::move(law);
       }
     prm.leave_subsection();

@@ -53,6 +53,10 @@ bad_input(mesh-file-missing "File name" ${SMALL} --set Mesh/Source=file
 bad_input(dt-above-bound "Time step.*stable bound" ${SMALL} --set "Time/Time step=0.01"
   --output output-bad-dt)
 bad_input(unknown-option "Unknown option" ${SMALL} --frobnicate)
+bad_input(fault-one-point "Points per edge = 1" --validate ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm
+  --set "Interfaces/Points per edge=1")
+bad_input(fault-bad-friction "Static friction" --validate ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm
+  --set "Interfaces/slip weakening/Static friction=if(abs(x) < 1, 0.6")
 
 # --- mesh ----------------------------------------------------------------------
 fracas_test(mesh/fault-and-s0 ${CHECK} mesh --fault-length 4000 --
