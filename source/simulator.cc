@@ -252,15 +252,18 @@ namespace fracas
     // A diverging run ends with a message, never with NaN output: a particle
     // speed above c_p means strains of order one, far outside small strain.
     double largest = 0;
-    for (std::size_t k = 0; k < core::dofs_per_cell * std::size_t(offline.cells.n_owned); ++k)
+    for (std::size_t k = 0;
+         k < core::dofs_per_cell * std::size_t(offline.cells.n_owned);
+         ++k)
       largest = std::max(largest, std::abs(time_integrator->velocity()[k]));
     largest = Utilities::MPI::max(largest, mpi_communicator);
     if (!(largest < material_.c_p))
-      throw InputError("The solution diverged before t = " + format_number(current_time) +
-                       " s (step " + std::to_string(current_step) +
-                       "), with a particle speed of " + format_number(largest) +
-                       " m/s: the time step is above the stable limit or the coupling is not coercive "
-                       "(raise Interfaces/interior penalty/Penalty parameter, lower Time/CFL number).");
+      throw InputError(
+        "The solution diverged before t = " + format_number(current_time) +
+        " s (step " + std::to_string(current_step) +
+        "), with a particle speed of " + format_number(largest) +
+        " m/s: the time step is above the stable limit or the coupling is not coercive "
+        "(raise Interfaces/interior penalty/Penalty parameter, lower Time/CFL number).");
     TimerOutput::Scope scope(*timer, "output");
     statistics.begin_row(current_time, current_step);
     std::string line;
@@ -307,9 +310,10 @@ namespace fracas
     const auto due = [&]() { return current_time >= next_output - 1e-6 * dt; };
     output();
     next_output += interval;
-    const auto start = std::chrono::steady_clock::now();
-    const unsigned long max_steps =
-      time_parameters.max_steps > 0 ? time_parameters.max_steps : std::numeric_limits<unsigned long>::max();
+    const auto          start     = std::chrono::steady_clock::now();
+    const unsigned long max_steps = time_parameters.max_steps > 0 ?
+                                      time_parameters.max_steps :
+                                      std::numeric_limits<unsigned long>::max();
     while (current_time < end_time - 1e-6 * dt && current_step < max_steps)
       {
         {
@@ -320,7 +324,8 @@ namespace fracas
         ++current_step;
         for (auto *p : every_step_postprocessors)
           p->after_step(*this);
-        const bool last = current_time >= end_time - 1e-6 * dt || current_step >= max_steps;
+        const bool last =
+          current_time >= end_time - 1e-6 * dt || current_step >= max_steps;
         if (due() || last)
           {
             output();
@@ -338,14 +343,22 @@ namespace fracas
                           mpi_communicator);
     rusage usage;
     getrusage(RUSAGE_SELF, &usage);
-    const double resident = Utilities::MPI::sum(double(usage.ru_maxrss) * 1024.0, mpi_communicator);
-    const double offline_bytes = Utilities::MPI::sum(double(offline.memory_bytes()), mpi_communicator);
+    const double resident =
+      Utilities::MPI::sum(double(usage.ru_maxrss) * 1024.0, mpi_communicator);
+    const double offline_bytes =
+      Utilities::MPI::sum(double(offline.memory_bytes()), mpi_communicator);
     const double state_bytes =
-      Utilities::MPI::sum(3.0 * sizeof(double) * time_integrator->displacement().size(), mpi_communicator);
-    pcout << std::setprecision(4) << "Done: " << current_step << " steps in " << seconds << " s wall, "
-          << (seconds > 0 ? cells * current_step / seconds : 0.0) << " element-steps/s\n"
-          << "Memory: peak resident " << resident / 1e6 << " MB over all ranks (" << resident / cells
-          << " bytes/cell); offline data " << offline_bytes / cells << " bytes/cell, state u, v, f "
-          << state_bytes / cells << " bytes/cell\n";
+      Utilities::MPI::sum(3.0 * sizeof(double) *
+                            time_integrator->displacement().size(),
+                          mpi_communicator);
+    pcout << std::setprecision(4) << "Done: " << current_step << " steps in "
+          << seconds << " s wall, "
+          << (seconds > 0 ? cells * current_step / seconds : 0.0)
+          << " element-steps/s\n"
+          << "Memory: peak resident " << resident / 1e6
+          << " MB over all ranks (" << resident / cells
+          << " bytes/cell); offline data " << offline_bytes / cells
+          << " bytes/cell, state u, v, f " << state_bytes / cells
+          << " bytes/cell\n";
   }
 } // namespace fracas

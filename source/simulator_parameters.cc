@@ -53,10 +53,12 @@ namespace fracas
         "Integration points per interface: 1 (midpoint) or 2 (Gauss) [-]. With 1, "
         "a jump that changes sign along the edge is not resisted.");
       interfaces::Registry::declare_parameters(prm);
-      prm.declare_entry("Fault law", "none",
-                        Patterns::Selection("none|" + interfaces::FaultLawRegistry::names()),
-                        "The law of the main fault's interfaces; `none': glued by the Coupling." +
-                          interfaces::FaultLawRegistry::documentation());
+      prm.declare_entry(
+        "Fault law",
+        "none",
+        Patterns::Selection("none|" + interfaces::FaultLawRegistry::names()),
+        "The law of the main fault's interfaces; `none': glued by the Coupling." +
+          interfaces::FaultLawRegistry::documentation());
       interfaces::FaultLawRegistry::declare_parameters(prm);
       prm.leave_subsection();
     }
@@ -155,8 +157,11 @@ namespace fracas
                         "0.9",
                         Patterns::Double(1e-6, 1),
                         "Time step as a fraction of the stable bound [-].");
-      prm.declare_entry("Maximum number of steps", "0", Patterns::Integer(0),
-                        "Stop after this many steps even before End time (benchmarks) [-]; 0: no limit.");
+      prm.declare_entry(
+        "Maximum number of steps",
+        "0",
+        Patterns::Integer(0),
+        "Stop after this many steps even before End time (benchmarks) [-]; 0: no limit.");
       prm.declare_entry(
         "Time step",
         "0",
@@ -276,16 +281,20 @@ namespace fracas
     fault_law_                       = nullptr;
     if (fault_law_name != "none")
       {
-        auto law = interfaces::FaultLawRegistry::create(fault_law_name, "Interfaces/Fault law");
+        auto law = interfaces::FaultLawRegistry::create(fault_law_name,
+                                                        "Interfaces/Fault law");
         prm.enter_subsection(fault_law_name);
         law->parse_parameters(prm);
         prm.leave_subsection();
         fault_law_ = law.get();
-        require(points_per_edge == 2,
-                "Interfaces/Points per edge = 1 with Interfaces/Fault law = " + fault_law_name +
-                  ": the fault needs 2; with the midpoint alone a slip that changes sign along an edge "
-                  "is unresisted (TPV3-2D came out 125-140 % off in rupture time).");
-        laws[static_cast<unsigned>(core::InterfaceKind::fault)] = std::move(law);
+        require(
+          points_per_edge == 2,
+          "Interfaces/Points per edge = 1 with Interfaces/Fault law = " +
+            fault_law_name +
+            ": the fault needs 2; with the midpoint alone a slip that changes sign along an edge "
+            "is unresisted (TPV3-2D came out 125-140 % off in rupture time).");
+        laws[static_cast<unsigned>(core::InterfaceKind::fault)] =
+          std::move(law);
       }
     prm.leave_subsection();
 
@@ -311,9 +320,11 @@ namespace fracas
     if (discretization_->length_unit() == "R_0")
       {
         length_scale = initial_stress_model->process_zone_size();
-        require(length_scale > 0,
-                "Mesh/Length unit = R_0: needs an initial stress model that defines R_0 "
-                "(Initial stress/Model = depth), not `" + model + "'.");
+        require(
+          length_scale > 0,
+          "Mesh/Length unit = R_0: needs an initial stress model that defines R_0 "
+          "(Initial stress/Model = depth), not `" +
+            model + "'.");
         discretization_->scale_lengths(length_scale);
       }
 

@@ -31,11 +31,11 @@ namespace fracas
   /// Time-stepping parameters.
   struct TimeParameters
   {
-    double end_time        = 1;   ///< [s]
-    double cfl_number      = 0.9; ///< fraction of the stable step
-    double user_time_step  = 0;   ///< [s]; 0: CFL number * stable step
-    double output_interval = 0.1; ///< [s]
-    unsigned long max_steps = 0;  ///< 0: no limit
+    double        end_time        = 1;   ///< [s]
+    double        cfl_number      = 0.9; ///< fraction of the stable step
+    double        user_time_step  = 0;   ///< [s]; 0: CFL number * stable step
+    double        output_interval = 0.1; ///< [s]
+    unsigned long max_steps       = 0;   ///< 0: no limit
   };
 
   /// The point force of the Sources section.
@@ -127,7 +127,8 @@ namespace fracas
     {
       return sigma0;
     }
-    /// Metres per length unit of the Mesh and Postprocessors sections (1, or R_0).
+    /// Metres per length unit of the Mesh and Postprocessors sections (1, or
+    /// R_0).
     double
     length_unit() const
     {
@@ -175,14 +176,14 @@ namespace fracas
     std::string                                            coupling_name;
     unsigned int                                           points_per_edge = 2;
     std::vector<std::unique_ptr<interfaces::InterfaceLaw>> laws;
-    const interfaces::FaultLaw                         *fault_law_ = nullptr;
+    const interfaces::FaultLaw                            *fault_law_ = nullptr;
 
     std::map<unsigned, core::BoundaryType>     boundary_types;
     double                                     boundary_penalty_factor = 100;
     double                                     damping_fraction        = 0;
     std::unique_ptr<initial_stress::Interface> initial_stress_model;
     double                                     length_scale = 1;
-    std::array<double, 3>                      sigma0 = {{0, 0, 0}};
+    std::array<double, 3>                      sigma0       = {{0, 0, 0}};
     SourceParameters                           source_parameters;
     core::PointSource                          source;
 

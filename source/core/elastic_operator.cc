@@ -52,15 +52,21 @@ namespace fracas::core
 
   template <bool damped, bool account>
   double
-  ElasticOperator::cell_loop(const std::uint32_t begin, const std::uint32_t end, const double dt,
-                             const double *inverse_mass, double *u, double *v, double *f) const
+  ElasticOperator::cell_loop(const std::uint32_t begin,
+                             const std::uint32_t end,
+                             const double        dt,
+                             const double       *inverse_mass,
+                             double             *u,
+                             double             *v,
+                             double             *f) const
   {
     const double *area       = data.cells.area.data();
     const double *grad       = data.cells.gradient.data();
     double        dissipated = 0;
     for (std::uint32_t c = begin; c < end; ++c)
       {
-        double      *uc = u + 6 * std::size_t(c), *vc = v + 6 * std::size_t(c), *fc = f + 6 * std::size_t(c);
+        double *uc = u + 6 * std::size_t(c), *vc = v + 6 * std::size_t(c),
+               *fc       = f + 6 * std::size_t(c);
         const double *gx = grad + 6 * std::size_t(c);
         const double *gy = gx + 3;
         // Leapfrog energy identity: the work of the viscous forces over
@@ -75,12 +81,15 @@ namespace fracas::core
             vc[k] += step_over_mass * fc[k];
             uc[k] += dt * vc[k];
           }
-        double        e[3];
+        double e[3];
         strain(gx, gy, uc, e);
-        double s[3] = {lambda * (e[0] + e[1]) + 2 * mu * e[0], lambda * (e[0] + e[1]) + 2 * mu * e[1], mu * e[2]};
+        double s[3] = {lambda * (e[0] + e[1]) + 2 * mu * e[0],
+                       lambda * (e[0] + e[1]) + 2 * mu * e[1],
+                       mu * e[2]};
         if constexpr (damped)
           {
-            // Viscous stress eta * sym(grad v): eta (edot_xx, edot_yy, gammadot_xy / 2).
+            // Viscous stress eta * sym(grad v): eta (edot_xx, edot_yy,
+            // gammadot_xy / 2).
             double rate[3];
             strain(gx, gy, vc, rate);
             const double eta = viscosity[c];
@@ -89,7 +98,8 @@ namespace fracas::core
             s[2] += 0.5 * eta * rate[2];
             if constexpr (account)
               dissipated += 0.5 * dt * area[c] * eta *
-                            ((rate_old[0] + rate[0]) * rate[0] + (rate_old[1] + rate[1]) * rate[1] +
+                            ((rate_old[0] + rate[0]) * rate[0] +
+                             (rate_old[1] + rate[1]) * rate[1] +
                              0.5 * (rate_old[2] + rate[2]) * rate[2]);
           }
         const double a = area[c];
@@ -103,14 +113,20 @@ namespace fracas::core
   }
 
   double
-  ElasticOperator::advance_cells(const std::uint32_t begin, const std::uint32_t end, const double dt,
-                                 const double *inverse_mass, double *u, double *v, double *f,
-                                 const bool account) const
+  ElasticOperator::advance_cells(const std::uint32_t begin,
+                                 const std::uint32_t end,
+                                 const double        dt,
+                                 const double       *inverse_mass,
+                                 double             *u,
+                                 double             *v,
+                                 double             *f,
+                                 const bool          account) const
   {
     if (!has_damping())
       return cell_loop<false, false>(begin, end, dt, inverse_mass, u, v, f);
-    return account ? cell_loop<true, true>(begin, end, dt, inverse_mass, u, v, f) :
-                     cell_loop<true, false>(begin, end, dt, inverse_mass, u, v, f);
+    return account ?
+             cell_loop<true, true>(begin, end, dt, inverse_mass, u, v, f) :
+             cell_loop<true, false>(begin, end, dt, inverse_mass, u, v, f);
   }
 
   double

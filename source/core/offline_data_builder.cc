@@ -83,7 +83,8 @@ namespace fracas::core
     {
       std::uint64_t key = 0;
       for (unsigned int bit = 0; bit < 21; ++bit)
-        key |= (std::uint64_t((ix >> bit) & 1u) << (2 * bit)) | (std::uint64_t((iy >> bit) & 1u) << (2 * bit + 1));
+        key |= (std::uint64_t((ix >> bit) & 1u) << (2 * bit)) |
+               (std::uint64_t((iy >> bit) & 1u) << (2 * bit + 1));
       return key;
     }
 
@@ -93,10 +94,11 @@ namespace fracas::core
      * curve of the centroids, so that neighbours are near in memory.
      */
     std::vector<CellIterator>
-    order_owned_cells(const parallel::fullydistributed::Triangulation<2> &tria, unsigned int &n_send)
+    order_owned_cells(const parallel::fullydistributed::Triangulation<2> &tria,
+                      unsigned int &n_send)
     {
       std::vector<CellIterator> owned;
-      double                    lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
       for (const auto &cell : tria.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -107,16 +109,20 @@ namespace fracas::core
                 hi[d] = std::max(hi[d], cell->center()[d]);
               }
           }
-      const double scale = double((1u << 21) - 1) / std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
-      std::vector<std::tuple<bool, std::uint64_t, std::uint64_t, CellIterator>> keyed;
+      const double scale = double((1u << 21) - 1) /
+                           std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
+      std::vector<std::tuple<bool, std::uint64_t, std::uint64_t, CellIterator>>
+        keyed;
       for (const auto &cell : owned)
         {
           bool sends = false;
           for (const unsigned int f : cell->face_indices())
-            sends = sends || (!cell->at_boundary(f) && !cell->neighbor(f)->is_locally_owned());
+            sends = sends || (!cell->at_boundary(f) &&
+                              !cell->neighbor(f)->is_locally_owned());
           const auto c = cell->center();
           keyed.emplace_back(!sends,
-                             morton_key(std::uint32_t((c[0] - lo[0]) * scale), std::uint32_t((c[1] - lo[1]) * scale)),
+                             morton_key(std::uint32_t((c[0] - lo[0]) * scale),
+                                        std::uint32_t((c[1] - lo[1]) * scale)),
                              cell->global_active_cell_index(),
                              cell);
           n_send += sends;

@@ -4,10 +4,14 @@
 
 namespace fracas::core
 {
-  TimeIntegrator::TimeIntegrator(const OfflineData &data, const ElasticOperator &op,
-                                 const std::vector<interfaces::InterfaceLaw *> &laws,
-                                 const BoundaryConditions &boundary, const PointSource &source,
-                                 GhostExchange &exchange, const double density)
+  TimeIntegrator::TimeIntegrator(
+    const OfflineData                             &data,
+    const ElasticOperator                         &op,
+    const std::vector<interfaces::InterfaceLaw *> &laws,
+    const BoundaryConditions                      &boundary,
+    const PointSource                             &source,
+    GhostExchange                                 &exchange,
+    const double                                   density)
     : data(data)
     , op(op)
     , laws(laws)
@@ -30,7 +34,9 @@ namespace fracas::core
   void
   TimeIntegrator::add_coupling_forces(const double time)
   {
-    std::fill(f.begin() + dofs_per_cell * std::size_t(data.cells.n_owned), f.end(), 0.0);
+    std::fill(f.begin() + dofs_per_cell * std::size_t(data.cells.n_owned),
+              f.end(),
+              0.0);
     for (auto *law : laws)
       law->add_forces(u.data(), f.data(), time);
     boundary.add_penalty_forces(u.data(), f.data());
@@ -48,12 +54,14 @@ namespace fracas::core
         const double m  = mass[d.dof / dofs_per_cell];
         const double vx = v[d.dof], vy = v[d.dof + 1];
         const double rx = m * vx - h * (d.xx * vx + d.xy * vy) + dt * f[d.dof];
-        const double ry = m * vy - h * (d.xy * vx + d.yy * vy) + dt * f[d.dof + 1];
+        const double ry =
+          m * vy - h * (d.xy * vx + d.yy * vy) + dt * f[d.dof + 1];
         const double axx = m + h * d.xx, ayy = m + h * d.yy, axy = h * d.xy;
         const double det = axx * ayy - axy * axy;
-        const double nx = (ayy * rx - axy * ry) / det, ny = (axx * ry - axy * rx) / det;
-        f[d.dof]        = m * (nx - vx) / dt;
-        f[d.dof + 1]    = m * (ny - vy) / dt;
+        const double nx  = (ayy * rx - axy * ry) / det,
+                     ny  = (axx * ry - axy * rx) / det;
+        f[d.dof]         = m * (nx - vx) / dt;
+        f[d.dof + 1]     = m * (ny - vy) / dt;
       }
   }
 
@@ -65,10 +73,12 @@ namespace fracas::core
     out.resize(2 * dashpots.size());
     for (std::size_t k = 0; k < dashpots.size(); ++k)
       {
-        const auto  &d  = dashpots[k];
-        const double m  = mass[d.dof / dofs_per_cell];
-        const double rx = m * v[d.dof] + half_step * f[d.dof], ry = m * v[d.dof + 1] + half_step * f[d.dof + 1];
-        const double axx = m + half_step * d.xx, ayy = m + half_step * d.yy, axy = half_step * d.xy;
+        const auto  &d   = dashpots[k];
+        const double m   = mass[d.dof / dofs_per_cell];
+        const double rx  = m * v[d.dof] + half_step * f[d.dof],
+                     ry  = m * v[d.dof + 1] + half_step * f[d.dof + 1];
+        const double axx = m + half_step * d.xx, ayy = m + half_step * d.yy,
+                     axy = half_step * d.xy;
         const double det = axx * ayy - axy * axy;
         out[2 * k]       = (ayy * rx - axy * ry) / det;
         out[2 * k + 1]   = (axx * ry - axy * rx) / det;
@@ -76,7 +86,8 @@ namespace fracas::core
   }
 
   double
-  TimeIntegrator::dashpot_work(const std::vector<double> &a, const std::vector<double> &b) const
+  TimeIntegrator::dashpot_work(const std::vector<double> &a,
+                               const std::vector<double> &b) const
   {
     // sum over the dashpot nodes of (a_n + b_n)^T C v_{n+1/2}
     const auto &dashpots = boundary.dashpots();
@@ -85,7 +96,8 @@ namespace fracas::core
       {
         const auto  &d  = dashpots[k];
         const double sx = a[2 * k] + b[2 * k], sy = a[2 * k + 1] + b[2 * k + 1];
-        work += sx * (d.xx * v[d.dof] + d.xy * v[d.dof + 1]) + sy * (d.xy * v[d.dof] + d.yy * v[d.dof + 1]);
+        work += sx * (d.xx * v[d.dof] + d.xy * v[d.dof + 1]) +
+                sy * (d.xy * v[d.dof] + d.yy * v[d.dof + 1]);
       }
     return work;
   }
@@ -94,20 +106,33 @@ namespace fracas::core
   TimeIntegrator::initialize(const double time, const double dt)
   {
     half_step = 0.5 * dt;
-    // F_0 at u_0 (v holds v_0 for the damping), then v_{-1/2} = v_0 - dt/2 M^-1 F_0.
+    // F_0 at u_0 (v holds v_0 for the damping), then v_{-1/2} = v_0 - dt/2 M^-1
+    // F_0.
     exchange.exchange(u.data());
-    op.advance_cells(0, data.cells.n_owned, 0.0, inverse_mass.data(), u.data(), v.data(), f.data(), false);
+    op.advance_cells(0,
+                     data.cells.n_owned,
+                     0.0,
+                     inverse_mass.data(),
+                     u.data(),
+                     v.data(),
+                     f.data(),
+                     false);
     add_coupling_forces(time);
     const std::vector<double> v0(v);
     for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
       for (unsigned int k = 0; k < dofs_per_cell; ++k)
-        v[dofs_per_cell * c + k] -= half_step * inverse_mass[c] * f[dofs_per_cell * c + k];
+        v[dofs_per_cell * c + k] -=
+          half_step * inverse_mass[c] * f[dofs_per_cell * c + k];
     // Dashpot nodes: (m + dt/2 C) v_0 = m v_{-1/2} + dt/2 F_0.
     for (const auto &d : boundary.dashpots())
       {
         const double m = mass[d.dof / dofs_per_cell];
-        v[d.dof]     = v0[d.dof] + half_step / m * (d.xx * v0[d.dof] + d.xy * v0[d.dof + 1] - f[d.dof]);
-        v[d.dof + 1] = v0[d.dof + 1] + half_step / m * (d.xy * v0[d.dof] + d.yy * v0[d.dof + 1] - f[d.dof + 1]);
+        v[d.dof] =
+          v0[d.dof] +
+          half_step / m * (d.xx * v0[d.dof] + d.xy * v0[d.dof + 1] - f[d.dof]);
+        v[d.dof + 1] = v0[d.dof + 1] + half_step / m *
+                                         (d.xy * v0[d.dof] +
+                                          d.yy * v0[d.dof + 1] - f[d.dof + 1]);
       }
     v_now_valid = false;
     if (accounting)
@@ -126,18 +151,34 @@ namespace fracas::core
     // The work of the non-conservative forces G over [t_n, t_n+1] follows
     // the leapfrog energy identity, dt/2 (G_n + G_n+1) . v_n+1/2.
     apply_dashpots(dt);
-    const std::uint32_t n_send = data.cells.n_send, n_owned = data.cells.n_owned;
-    double dissipated = op.advance_cells(0, n_send, dt, inverse_mass.data(), u.data(), v.data(), f.data(), accounting);
+    const std::uint32_t n_send  = data.cells.n_send,
+                        n_owned = data.cells.n_owned;
+    double dissipated           = op.advance_cells(0,
+                                         n_send,
+                                         dt,
+                                         inverse_mass.data(),
+                                         u.data(),
+                                         v.data(),
+                                         f.data(),
+                                         accounting);
     exchange.start(u.data());
-    dissipated += op.advance_cells(n_send, n_owned, dt, inverse_mass.data(), u.data(), v.data(), f.data(), accounting);
+    dissipated += op.advance_cells(n_send,
+                                   n_owned,
+                                   dt,
+                                   inverse_mass.data(),
+                                   u.data(),
+                                   v.data(),
+                                   f.data(),
+                                   accounting);
     exchange.finish();
     add_coupling_forces(time + dt);
     v_now_valid = false;
     if (accounting)
       {
         account.viscous += dissipated;
-        account.source_work +=
-          0.5 * dt * (source.work_rate(time, v.data()) + source.work_rate(time + dt, v.data()));
+        account.source_work += 0.5 * dt *
+                               (source.work_rate(time, v.data()) +
+                                source.work_rate(time + dt, v.data()));
         std::vector<double> next;
         dashpot_velocities(next);
         account.absorbed += 0.5 * dt * dashpot_work(dashpot_v_now, next);
@@ -149,7 +190,9 @@ namespace fracas::core
   TimeIntegrator::cell_velocity(const std::uint32_t c, double out[6]) const
   {
     for (unsigned int k = 0; k < dofs_per_cell; ++k)
-      out[k] = v[dofs_per_cell * std::size_t(c) + k] + half_step * inverse_mass[c] * f[dofs_per_cell * std::size_t(c) + k];
+      out[k] =
+        v[dofs_per_cell * std::size_t(c) + k] +
+        half_step * inverse_mass[c] * f[dofs_per_cell * std::size_t(c) + k];
   }
 
   const std::vector<double> &
@@ -180,7 +223,8 @@ namespace fracas::core
       {
         double sum = 0;
         for (unsigned int k = 0; k < dofs_per_cell; ++k)
-          sum += vn[dofs_per_cell * std::size_t(c) + k] * vn[dofs_per_cell * std::size_t(c) + k];
+          sum += vn[dofs_per_cell * std::size_t(c) + k] *
+                 vn[dofs_per_cell * std::size_t(c) + k];
         energy += 0.5 * sum * mass[c];
       }
     return energy;

@@ -21,17 +21,38 @@ namespace fracas::initial_stress
     declare_parameters(dealii::ParameterHandler &prm)
     {
       prm.declare_entry("Depth", "2000", Patterns::Double(1), "Depth z [m].");
-      prm.declare_entry("S ratio", "1.0", Patterns::Double(-0.99), "S = (tau_p - tau0) / (tau0 - tau_r) [-].");
-      prm.declare_entry("Angle of sigma_1", "60", Patterns::Double(0.1, 89.9),
-                        "Angle psi of the most compressive principal stress to the fault [deg].");
-      prm.declare_entry("Static friction", "0.6", Patterns::Double(0), "f_s of the main fault [-].");
-      prm.declare_entry("Dynamic friction", "0.2", Patterns::Double(0), "f_d of the main fault [-].");
-      prm.declare_entry("Water density", "1000", Patterns::Double(0), "rho_w, for the effective stress [kg/m^3].");
+      prm.declare_entry("S ratio",
+                        "1.0",
+                        Patterns::Double(-0.99),
+                        "S = (tau_p - tau0) / (tau0 - tau_r) [-].");
+      prm.declare_entry(
+        "Angle of sigma_1",
+        "60",
+        Patterns::Double(0.1, 89.9),
+        "Angle psi of the most compressive principal stress to the fault [deg].");
+      prm.declare_entry("Static friction",
+                        "0.6",
+                        Patterns::Double(0),
+                        "f_s of the main fault [-].");
+      prm.declare_entry("Dynamic friction",
+                        "0.2",
+                        Patterns::Double(0),
+                        "f_d of the main fault [-].");
+      prm.declare_entry("Water density",
+                        "1000",
+                        Patterns::Double(0),
+                        "rho_w, for the effective stress [kg/m^3].");
       prm.declare_entry("Gravity", "9.8", Patterns::Double(0), "g [m/s^2].");
-      prm.declare_entry("Fault fracture energy", "3e6", Patterns::Double(0),
-                        "G_IIC^f of the main fault, constant with depth [J/m^2].");
-      prm.declare_entry("Closeness to failure", "0.4", Patterns::Double(1e-6, 1),
-                        "d_MC of the off-fault medium, for the shear cohesion C_II^p [-].");
+      prm.declare_entry(
+        "Fault fracture energy",
+        "3e6",
+        Patterns::Double(0),
+        "G_IIC^f of the main fault, constant with depth [J/m^2].");
+      prm.declare_entry(
+        "Closeness to failure",
+        "0.4",
+        Patterns::Double(1e-6, 1),
+        "d_MC of the off-fault medium, for the shear cohesion C_II^p [-].");
     }
 
     void
@@ -73,10 +94,13 @@ namespace fracas::initial_stress
     print(std::ostream &out) const override
     {
       Interface::print(out);
-      out << std::setprecision(4) << "Depth model: z = " << p.depth << " m, S = " << p.s_ratio
-          << ": D_c = " << state.critical_slip << " m, R_0 = " << state.r0
-          << " m, L_c = (1+nu)/pi (tau_p-tau_r) mu D_c/(tau0-tau_r)^2 = " << state.nucleation_length
-          << " m (Griffith 4 mu G/(pi (1-nu)(tau0-tau_r)^2) = " << state.griffith_length
+      out << std::setprecision(4) << "Depth model: z = " << p.depth
+          << " m, S = " << p.s_ratio << ": D_c = " << state.critical_slip
+          << " m, R_0 = " << state.r0
+          << " m, L_c = (1+nu)/pi (tau_p-tau_r) mu D_c/(tau0-tau_r)^2 = "
+          << state.nucleation_length
+          << " m (Griffith 4 mu G/(pi (1-nu)(tau0-tau_r)^2) = "
+          << state.griffith_length
           << " m), C_II^p = " << state.shear_cohesion / 1e6 << " MPa\n";
     }
 
@@ -85,8 +109,9 @@ namespace fracas::initial_stress
     laws::DepthState      state;
   };
 
-  FRACAS_REGISTER_INITIAL_STRESS(Depth,
-                                 "depth",
-                                 "The paper's stress at depth z (MODEL.md 2): sigma_yy0 = -(rho - rho_w) g z, "
-                                 "sigma_xy0 from S, sigma_xx0 from psi; prints D_c, R_0, L_c, C_II^p.")
+  FRACAS_REGISTER_INITIAL_STRESS(
+    Depth,
+    "depth",
+    "The paper's stress at depth z (MODEL.md 2): sigma_yy0 = -(rho - rho_w) g z, "
+    "sigma_xy0 from S, sigma_xx0 from psi; prints D_c, R_0, L_c, C_II^p.")
 } // namespace fracas::initial_stress

@@ -44,9 +44,9 @@ namespace fracas::initial_stress
     void
     parse_parameters(dealii::ParameterHandler &prm) override
     {
-      sigma = {prm.get_double("sigma_xx"),
-               prm.get_double("sigma_yy"),
-               prm.get_double("sigma_xy")};
+      sigma = {{prm.get_double("sigma_xx"),
+                prm.get_double("sigma_yy"),
+                prm.get_double("sigma_xy")}};
     }
 
     std::array<double, 3>
@@ -56,7 +56,7 @@ namespace fracas::initial_stress
     }
 
   private:
-    std::array<double, 3> sigma = {0, 0, 0};
+    std::array<double, 3> sigma = {{0, 0, 0}};
   };
 
   FRACAS_REGISTER_INITIAL_STRESS(Uniform,

@@ -6,8 +6,8 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <fracas/core/edge_quadrature.h>
-#include <fracas/interfaces/springs.h>
 #include <fracas/interfaces/registry.h>
+#include <fracas/interfaces/springs.h>
 
 #include <cmath>
 
@@ -29,13 +29,16 @@ namespace fracas::interfaces
       void
       add_forces(const double *u, double *force, double) override
       {
-        for_each_interface(*setup.data, setup.batch, u, force, derived().kernel());
+        for_each_interface(
+          *setup.data, setup.batch, u, force, derived().kernel());
       }
 
       void
-      add_stiffness_row_sums(const std::vector<double> &mass, std::vector<double> &row_sums) const override
+      add_stiffness_row_sums(const std::vector<double> &mass,
+                             std::vector<double>       &row_sums) const override
       {
-        add_probed_row_sums(*setup.data, setup.batch, mass, row_sums, derived().kernel());
+        add_probed_row_sums(
+          *setup.data, setup.batch, mass, row_sums, derived().kernel());
       }
 
     private:
@@ -129,14 +132,21 @@ namespace fracas::interfaces
     }
 
   private:
-
   public:
     void
-    traction_change(const std::uint32_t i, const unsigned int q, const double *u, double t[2]) const override
+    traction_change(const std::uint32_t i,
+                    const unsigned int  q,
+                    const double       *u,
+                    double              t[2]) const override
     {
       const core::Interfaces &in = setup.data->interfaces;
-      spring_traction(quadrature, k_length[i - setup.batch.begin] / in.length[i], q, &in.nodes[4 * std::size_t(i)],
-                      u + 6 * std::size_t(in.cell_minus[i]), u + 6 * std::size_t(in.cell_plus[i]), t);
+      spring_traction(quadrature,
+                      k_length[i - setup.batch.begin] / in.length[i],
+                      q,
+                      &in.nodes[4 * std::size_t(i)],
+                      u + 6 * std::size_t(in.cell_minus[i]),
+                      u + 6 * std::size_t(in.cell_plus[i]),
+                      t);
     }
 
   private:
@@ -302,14 +312,23 @@ namespace fracas::interfaces
 
   public:
     void
-    traction_change(const std::uint32_t i, const unsigned int q, const double *u, double t[2]) const override
+    traction_change(const std::uint32_t i,
+                    const unsigned int  q,
+                    const double       *u,
+                    double              t[2]) const override
     {
       const core::Interfaces &in = setup.data->interfaces;
-      const double *um = u + 6 * std::size_t(in.cell_minus[i]), *up = u + 6 * std::size_t(in.cell_plus[i]);
-      double        spring[2];
+      const double           *um = u + 6 * std::size_t(in.cell_minus[i]),
+                   *up           = u + 6 * std::size_t(in.cell_plus[i]);
+      double spring[2];
       average_traction(i, um, up, t);
-      spring_traction(quadrature, k_length[i - setup.batch.begin] / in.length[i], q, &in.nodes[4 * std::size_t(i)],
-                      um, up, spring);
+      spring_traction(quadrature,
+                      k_length[i - setup.batch.begin] / in.length[i],
+                      q,
+                      &in.nodes[4 * std::size_t(i)],
+                      um,
+                      up,
+                      spring);
       t[0] += spring[0];
       t[1] += spring[1];
     }

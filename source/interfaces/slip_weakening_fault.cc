@@ -41,9 +41,15 @@ namespace fracas::interfaces
     static void
     declare_parameters(dealii::ParameterHandler &prm)
     {
-      prm.declare_entry("Half-length", "1500", Patterns::Double(0), "The patch is |x| <= this [m].");
-      prm.declare_entry("Shear traction", "81.6e6", Patterns::Double(0),
-                        "Initial shear traction inside the patch, in the direction of tau0 [Pa].");
+      prm.declare_entry("Half-length",
+                        "1500",
+                        Patterns::Double(0),
+                        "The patch is |x| <= this [m].");
+      prm.declare_entry(
+        "Shear traction",
+        "81.6e6",
+        Patterns::Double(0),
+        "Initial shear traction inside the patch, in the direction of tau0 [Pa].");
     }
 
     void
@@ -79,11 +85,17 @@ namespace fracas::interfaces
     static void
     declare_parameters(dealii::ParameterHandler &prm)
     {
-      prm.declare_entry("Length", "1612", Patterns::Double(0),
-                        "L_c [m]; the depth model prints the Palmer & Rice value "
-                        "L_c = (1+nu)/pi (tau_p - tau_r) mu D_c / (tau0 - tau_r)^2.");
-      prm.declare_entry("Friction ratio", "0.999", Patterns::Double(0, 1),
-                        "f_s inside = ratio * tau0 / (-sigma_n) [-] (the smooth version: at the centre).");
+      prm.declare_entry(
+        "Length",
+        "1612",
+        Patterns::Double(0),
+        "L_c [m]; the depth model prints the Palmer & Rice value "
+        "L_c = (1+nu)/pi (tau_p - tau_r) mu D_c / (tau0 - tau_r)^2.");
+      prm.declare_entry(
+        "Friction ratio",
+        "0.999",
+        Patterns::Double(0, 1),
+        "f_s inside = ratio * tau0 / (-sigma_n) [-] (the smooth version: at the centre).");
     }
 
     void
@@ -94,19 +106,26 @@ namespace fracas::interfaces
     }
 
     void
-    apply(const double x, const double sigma_n, double &tau0, double &static_friction,
+    apply(const double x,
+          const double sigma_n,
+          double      &tau0,
+          double      &static_friction,
           const double dynamic_friction) const override
     {
-      const double inside = std::max(dynamic_friction, ratio * std::abs(tau0) / std::max(-sigma_n, 1e-300));
+      const double inside =
+        std::max(dynamic_friction,
+                 ratio * std::abs(tau0) / std::max(-sigma_n, 1e-300));
       if (!smooth)
         {
           if (std::abs(x) <= 0.5 * length)
             static_friction = inside;
           return;
         }
-      // Gaussian of standard deviation L_c / 4: the dip is 1/e^2 deep at the patch edges.
-      const double sd  = 0.25 * length;
-      static_friction = static_friction - (static_friction - inside) * std::exp(-0.5 * x * x / (sd * sd));
+      // Gaussian of standard deviation L_c / 4: the dip is 1/e^2 deep at the
+      // patch edges.
+      const double sd = 0.25 * length;
+      static_friction = static_friction - (static_friction - inside) *
+                                            std::exp(-0.5 * x * x / (sd * sd));
     }
 
   protected:
@@ -123,13 +142,22 @@ namespace fracas::interfaces
   };
 
   FRACAS_REGISTER_PLUGIN(Nucleation, NoNucleation, "none", "No nucleation.")
-  FRACAS_REGISTER_PLUGIN(Nucleation, Overstress, "overstress",
-                         "TPV3: the initial shear traction is raised on |x| <= Half-length.")
-  FRACAS_REGISTER_PLUGIN(Nucleation, WeakPatch, "weak patch",
-                         "The paper's patch |x| <= L_c/2 with f_s just below tau0 / (-sigma_n) (a step).")
-  FRACAS_REGISTER_PLUGIN(Nucleation, SmoothWeakPatch, "smooth weak patch",
-                         "A Gaussian dip of f_s to just below tau0 / (-sigma_n), standard deviation L_c/4: "
-                         "no wing cracks at the patch edges for large S.")
+  FRACAS_REGISTER_PLUGIN(
+    Nucleation,
+    Overstress,
+    "overstress",
+    "TPV3: the initial shear traction is raised on |x| <= Half-length.")
+  FRACAS_REGISTER_PLUGIN(
+    Nucleation,
+    WeakPatch,
+    "weak patch",
+    "The paper's patch |x| <= L_c/2 with f_s just below tau0 / (-sigma_n) (a step).")
+  FRACAS_REGISTER_PLUGIN(
+    Nucleation,
+    SmoothWeakPatch,
+    "smooth weak patch",
+    "A Gaussian dip of f_s to just below tau0 / (-sigma_n), standard deviation L_c/4: "
+    "no wing cracks at the patch edges for large S.")
 
   // -------------------------------------------------------------- fault law
 
@@ -145,17 +173,34 @@ namespace fracas::interfaces
     static void
     declare_parameters(dealii::ParameterHandler &prm)
     {
-      prm.declare_entry("Static friction", "0.677", Patterns::Anything(), "f_s(x, y) [-], a muparser expression.");
-      prm.declare_entry("Dynamic friction", "0.525", Patterns::Anything(), "f_d(x, y) [-], a muparser expression.");
-      prm.declare_entry("Critical slip distance", "0.4", Patterns::Anything(),
+      prm.declare_entry("Static friction",
+                        "0.677",
+                        Patterns::Anything(),
+                        "f_s(x, y) [-], a muparser expression.");
+      prm.declare_entry("Dynamic friction",
+                        "0.525",
+                        Patterns::Anything(),
+                        "f_d(x, y) [-], a muparser expression.");
+      prm.declare_entry("Critical slip distance",
+                        "0.4",
+                        Patterns::Anything(),
                         "D_c(x, y) [m], a muparser expression (> 0).");
-      prm.declare_entry("Elastic loading factor", "100", Patterns::Double(1e-3, 1e8),
-                        "k h / E of the elastic-loading springs before slip, normal and shear [-].");
-      prm.declare_entry("Slip rate threshold", "1e-3", Patterns::Double(0),
-                        "Slip rate that marks the rupture time t_slip_rate [m/s].");
+      prm.declare_entry(
+        "Elastic loading factor",
+        "100",
+        Patterns::Double(1e-3, 1e8),
+        "k h / E of the elastic-loading springs before slip, normal and shear [-].");
+      prm.declare_entry(
+        "Slip rate threshold",
+        "1e-3",
+        Patterns::Double(0),
+        "Slip rate that marks the rupture time t_slip_rate [m/s].");
       prm.enter_subsection("Nucleation");
-      prm.declare_entry("Model", "none", Patterns::Selection(NucleationRegistry::names()),
-                        "How the rupture starts:" + NucleationRegistry::documentation());
+      prm.declare_entry("Model",
+                        "none",
+                        Patterns::Selection(NucleationRegistry::names()),
+                        "How the rupture starts:" +
+                          NucleationRegistry::documentation());
       NucleationRegistry::declare_parameters(prm);
       prm.leave_subsection();
     }
@@ -164,9 +209,11 @@ namespace fracas::interfaces
     parse_parameters(dealii::ParameterHandler &prm) override
     {
       const std::string path = "Interfaces/slip weakening/";
-      for (const auto &[name, target] : {std::pair<const char *, std::string *>{"Static friction", &fs_expression},
-                                         {"Dynamic friction", &fd_expression},
-                                         {"Critical slip distance", &dc_expression}})
+      for (const auto &[name, target] :
+           {std::pair<const char *, std::string *>{"Static friction",
+                                                   &fs_expression},
+            {"Dynamic friction", &fd_expression},
+            {"Critical slip distance", &dc_expression}})
         {
           *target = prm.get(name);
           try
@@ -177,14 +224,15 @@ namespace fracas::interfaces
             }
           catch (const dealii::ExceptionBase &e)
             {
-              throw InputError(path + name + " = <" + *target + "> does not parse: " + describe(e));
+              throw InputError(path + name + " = <" + *target +
+                               "> does not parse: " + describe(e));
             }
         }
       loading_factor = prm.get_double("Elastic loading factor");
       threshold      = prm.get_double("Slip rate threshold");
       prm.enter_subsection("Nucleation");
       const std::string model = prm.get("Model");
-      nucleation              = NucleationRegistry::create(model, path + "Nucleation/Model");
+      nucleation = NucleationRegistry::create(model, path + "Nucleation/Model");
       prm.enter_subsection(model);
       nucleation->parse_parameters(prm);
       prm.leave_subsection();
@@ -201,11 +249,23 @@ namespace fracas::interfaces
       fd.initialize("x,y", fd_expression, {});
       dc.initialize("x,y", dc_expression, {});
       const core::Interfaces &in = s.data->interfaces;
-      const std::size_t n = std::size_t(s.batch.end - s.batch.begin) * quadrature.n;
-      for (auto *v : {&friction_s, &friction_d, &critical_slip, &sigma_n0, &tau0, &previous_slip})
+      const std::size_t       n =
+        std::size_t(s.batch.end - s.batch.begin) * quadrature.n;
+      for (auto *v : {&friction_s,
+                      &friction_d,
+                      &critical_slip,
+                      &sigma_n0,
+                      &tau0,
+                      &previous_slip})
         v->assign(n, 0.0);
       states.assign(n, laws::FaultPointState());
-      for (auto *v : {&out.x, &out.weight, &out.slip, &out.slip_rate, &out.shear, &out.normal, &out.peak_strength})
+      for (auto *v : {&out.x,
+                      &out.weight,
+                      &out.slip,
+                      &out.slip_rate,
+                      &out.shear,
+                      &out.normal,
+                      &out.peak_strength})
         v->assign(n, 0.0);
       out.time_peak.assign(n, std::numeric_limits<double>::quiet_NaN());
       out.time_rate.assign(n, std::numeric_limits<double>::quiet_NaN());
@@ -217,16 +277,23 @@ namespace fracas::interfaces
           const std::size_t b = i - s.batch.begin;
           stiffness[b]        = loading_factor * youngs / in.size[i];
           const double nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
-          const double tx = ny, ty = -nx; // t = (n_y, -n_x): along +x on a fault at y = 0
-          const auto  &sig = s.initial_stress;
-          const double txn[2] = {sig[0] * nx + sig[2] * ny, sig[2] * nx + sig[1] * ny};
-          const double *xm = &s.data->cells.coordinates[6 * std::size_t(in.cell_minus[i])];
+          const double tx = ny,
+                       ty =
+                         -nx; // t = (n_y, -n_x): along +x on a fault at y = 0
+          const auto   &sig    = s.initial_stress;
+          const double  txn[2] = {sig[0] * nx + sig[2] * ny,
+                                  sig[2] * nx + sig[1] * ny};
+          const double *xm =
+            &s.data->cells.coordinates[6 * std::size_t(in.cell_minus[i])];
           const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
           for (unsigned int q = 0; q < quadrature.n; ++q)
             {
-              const std::size_t p = b * quadrature.n + q;
-              const dealii::Point<2> x((1 - quadrature.s[q]) * xm[2 * nodes[0]] + quadrature.s[q] * xm[2 * nodes[1]],
-                                       (1 - quadrature.s[q]) * xm[2 * nodes[0] + 1] + quadrature.s[q] * xm[2 * nodes[1] + 1]);
+              const std::size_t      p = b * quadrature.n + q;
+              const dealii::Point<2> x(
+                (1 - quadrature.s[q]) * xm[2 * nodes[0]] +
+                  quadrature.s[q] * xm[2 * nodes[1]],
+                (1 - quadrature.s[q]) * xm[2 * nodes[0] + 1] +
+                  quadrature.s[q] * xm[2 * nodes[1] + 1]);
               out.x[p]         = x[0];
               out.weight[p]    = quadrature.w[q] * in.length[i];
               sigma_n0[p]      = txn[0] * nx + txn[1] * ny;
@@ -235,11 +302,15 @@ namespace fracas::interfaces
               friction_d[p]    = fd.value(x);
               critical_slip[p] = dc.value(x);
               if (!(critical_slip[p] > 0))
-                throw InputError("Interfaces/slip weakening/Critical slip distance: must be > 0, is " +
-                                 format_number(critical_slip[p]) + " m at x = " + format_number(x[0]) + " m.");
-              nucleation->apply(x[0], sigma_n0[p], tau0[p], friction_s[p], friction_d[p]);
-              out.peak_strength[p] = friction_s[p] * std::max(0.0, -sigma_n0[p]);
-              out.reported[p]      = in.owned[i] & 1;
+                throw InputError(
+                  "Interfaces/slip weakening/Critical slip distance: must be > 0, is " +
+                  format_number(critical_slip[p]) +
+                  " m at x = " + format_number(x[0]) + " m.");
+              nucleation->apply(
+                x[0], sigma_n0[p], tau0[p], friction_s[p], friction_d[p]);
+              out.peak_strength[p] =
+                friction_s[p] * std::max(0.0, -sigma_n0[p]);
+              out.reported[p] = in.owned[i] & 1;
             }
         }
     }
@@ -247,28 +318,45 @@ namespace fracas::interfaces
     void
     add_forces(const double *u, double *force, const double time) override
     {
-      const core::Interfaces &in = setup.data->interfaces;
-      const double rate_dt = time - previous_time;
+      const core::Interfaces &in      = setup.data->interfaces;
+      const double            rate_dt = time - previous_time;
       for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
         {
-          const std::size_t   b = i - setup.batch.begin;
-          const std::size_t   m = 6 * std::size_t(in.cell_minus[i]), pl = 6 * std::size_t(in.cell_plus[i]);
+          const std::size_t b       = i - setup.batch.begin;
+          const std::size_t m       = 6 * std::size_t(in.cell_minus[i]),
+                            pl      = 6 * std::size_t(in.cell_plus[i]);
           const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
-          const double nx = in.normal[2 * i], ny = in.normal[2 * i + 1], tx = ny, ty = -nx;
-          const double ja[2] = {u[pl + 2 * nodes[2]] - u[m + 2 * nodes[0]], u[pl + 2 * nodes[2] + 1] - u[m + 2 * nodes[0] + 1]};
-          const double jb[2] = {u[pl + 2 * nodes[3]] - u[m + 2 * nodes[1]], u[pl + 2 * nodes[3] + 1] - u[m + 2 * nodes[1] + 1]};
+          const double        nx = in.normal[2 * i], ny = in.normal[2 * i + 1],
+                       tx = ny, ty = -nx;
+          const double ja[2] = {u[pl + 2 * nodes[2]] - u[m + 2 * nodes[0]],
+                                u[pl + 2 * nodes[2] + 1] -
+                                  u[m + 2 * nodes[0] + 1]};
+          const double jb[2] = {u[pl + 2 * nodes[3]] - u[m + 2 * nodes[1]],
+                                u[pl + 2 * nodes[3] + 1] -
+                                  u[m + 2 * nodes[1] + 1]};
           for (unsigned int q = 0; q < quadrature.n; ++q)
             {
-              const std::size_t p = b * quadrature.n + q;
-              const double      s = quadrature.s[q];
-              const double      jx = (1 - s) * ja[0] + s * jb[0], jy = (1 - s) * ja[1] + s * jb[1];
-              const laws::SlipWeakening friction{friction_s[p], friction_d[p], critical_slip[p]};
-              const laws::FaultTraction t = laws::fault_point_traction(
-                friction, stiffness[b], stiffness[b], sigma_n0[p], tau0[p], jx * nx + jy * ny, jx * tx + jy * ty, states[p]);
+              const std::size_t p  = b * quadrature.n + q;
+              const double      s  = quadrature.s[q];
+              const double      jx = (1 - s) * ja[0] + s * jb[0],
+                           jy      = (1 - s) * ja[1] + s * jb[1];
+              const laws::SlipWeakening friction{friction_s[p],
+                                                 friction_d[p],
+                                                 critical_slip[p]};
+              const laws::FaultTraction t =
+                laws::fault_point_traction(friction,
+                                           stiffness[b],
+                                           stiffness[b],
+                                           sigma_n0[p],
+                                           tau0[p],
+                                           jx * nx + jy * ny,
+                                           jx * tx + jy * ty,
+                                           states[p]);
               // The change of traction, on the minus side, in x, y.
               const double dn = t.normal - sigma_n0[p], dt = t.shear - tau0[p];
               const double w  = quadrature.w[q] * in.length[i];
-              const double fx = w * (dn * nx + dt * tx), fy = w * (dn * ny + dt * ty);
+              const double fx = w * (dn * nx + dt * tx),
+                           fy = w * (dn * ny + dt * ty);
               force[m + 2 * nodes[0]] += (1 - s) * fx;
               force[m + 2 * nodes[0] + 1] += (1 - s) * fy;
               force[m + 2 * nodes[1]] += s * fx;
@@ -286,54 +374,81 @@ namespace fracas::interfaces
     double
     stored_energy(const double *u) const override
     {
-      // The elastic-loading springs: 1/2 k |jump - plastic slip|^2 while closed.
+      // The elastic-loading springs: 1/2 k |jump - plastic slip|^2 while
+      // closed.
       const core::Interfaces &in     = setup.data->interfaces;
       double                  energy = 0;
       for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
         {
           if (!(in.owned[i] & 1))
             continue;
-          const std::size_t   b = i - setup.batch.begin;
-          const std::size_t   m = 6 * std::size_t(in.cell_minus[i]), pl = 6 * std::size_t(in.cell_plus[i]);
+          const std::size_t b       = i - setup.batch.begin;
+          const std::size_t m       = 6 * std::size_t(in.cell_minus[i]),
+                            pl      = 6 * std::size_t(in.cell_plus[i]);
           const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
-          const double nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
+          const double        nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
           for (unsigned int q = 0; q < quadrature.n; ++q)
             {
               const std::size_t p = b * quadrature.n + q;
               if (states[p].open)
                 continue;
-              const double s  = quadrature.s[q];
+              const double s = quadrature.s[q];
               double       j[2];
               for (unsigned int d = 0; d < 2; ++d)
-                j[d] = (1 - s) * (u[pl + 2 * nodes[2] + d] - u[m + 2 * nodes[0] + d]) +
+                j[d] = (1 - s) *
+                         (u[pl + 2 * nodes[2] + d] - u[m + 2 * nodes[0] + d]) +
                        s * (u[pl + 2 * nodes[3] + d] - u[m + 2 * nodes[1] + d]);
-              const double opening = j[0] * nx + j[1] * ny, slip = j[0] * ny - j[1] * nx - states[p].plastic_slip;
-              energy += 0.5 * quadrature.w[q] * in.length[i] * stiffness[b] * (opening * opening + slip * slip);
+              const double opening = j[0] * nx + j[1] * ny,
+                           slip =
+                             j[0] * ny - j[1] * nx - states[p].plastic_slip;
+              energy += 0.5 * quadrature.w[q] * in.length[i] * stiffness[b] *
+                        (opening * opening + slip * slip);
             }
         }
       return energy;
     }
 
     void
-    add_stiffness_row_sums(const std::vector<double> &mass, std::vector<double> &row_sums) const override
+    add_stiffness_row_sums(const std::vector<double> &mass,
+                           std::vector<double>       &row_sums) const override
     {
-      // The stick stiffness: isotropic springs k (the same bound as the penalty joint).
+      // The stick stiffness: isotropic springs k (the same bound as the penalty
+      // joint).
       const core::Interfaces &in = setup.data->interfaces;
-      add_probed_row_sums(*setup.data, setup.batch, mass, row_sums,
-                          [&](std::uint32_t i, const double *um, const double *up, double *fm, double *fp) {
-                            add_spring_forces(quadrature, stiffness[i - setup.batch.begin] * in.length[i],
-                                              &in.nodes[4 * std::size_t(i)], um, up, fm, fp);
+      add_probed_row_sums(*setup.data,
+                          setup.batch,
+                          mass,
+                          row_sums,
+                          [&](std::uint32_t i,
+                              const double *um,
+                              const double *up,
+                              double       *fm,
+                              double       *fp) {
+                            add_spring_forces(quadrature,
+                                              stiffness[i - setup.batch.begin] *
+                                                in.length[i],
+                                              &in.nodes[4 * std::size_t(i)],
+                                              um,
+                                              up,
+                                              fm,
+                                              fp);
                           });
     }
 
     void
-    traction_change(const std::uint32_t i, const unsigned int q, const double *, double t[2]) const override
+    traction_change(const std::uint32_t i,
+                    const unsigned int  q,
+                    const double *,
+                    double t[2]) const override
     {
-      const std::size_t p  = std::size_t(i - setup.batch.begin) * quadrature.n + q;
-      const double      nx = setup.data->interfaces.normal[2 * i], ny = setup.data->interfaces.normal[2 * i + 1];
-      const double      dn = out.normal[p] - sigma_n0[p], ds = out.shear[p] - tau0[p];
-      t[0]                 = dn * nx + ds * ny;
-      t[1]                 = dn * ny - ds * nx;
+      const std::size_t p =
+        std::size_t(i - setup.batch.begin) * quadrature.n + q;
+      const double nx = setup.data->interfaces.normal[2 * i],
+                   ny = setup.data->interfaces.normal[2 * i + 1];
+      const double dn = out.normal[p] - sigma_n0[p],
+                   ds = out.shear[p] - tau0[p];
+      t[0]            = dn * nx + ds * ny;
+      t[1]            = dn * ny - ds * nx;
     }
 
     const FaultPoints &
@@ -343,16 +458,21 @@ namespace fracas::interfaces
     }
 
   private:
-    /// Output values and rupture times of point p after a force evaluation at @p time.
+    /// Output values and rupture times of point p after a force evaluation at
+    /// @p time.
     void
-    record(const std::size_t p, const laws::FaultTraction &t, const double time, const double rate_dt)
+    record(const std::size_t          p,
+           const laws::FaultTraction &t,
+           const double               time,
+           const double               rate_dt)
     {
       const double previous_shear = out.shear[p];
-      out.normal[p] = t.normal;
-      out.shear[p]  = t.shear;
-      out.slip[p]   = states[p].plastic_slip;
+      out.normal[p]               = t.normal;
+      out.shear[p]                = t.shear;
+      out.slip[p]                 = states[p].plastic_slip;
       if (rate_dt > 0)
-        out.slip_rate[p] = (states[p].plastic_slip - previous_slip[p]) / rate_dt;
+        out.slip_rate[p] =
+          (states[p].plastic_slip - previous_slip[p]) / rate_dt;
       previous_slip[p] = states[p].plastic_slip;
       // First slide: the shear traction reached the strength. As the
       // reference does, interpolate linearly between the last shear traction
@@ -360,27 +480,37 @@ namespace fracas::interfaces
       if (std::isnan(out.time_peak[p]) && t.sliding)
         {
           const double previous = std::abs(previous_shear);
-          const double fraction = std::abs(t.trial) > previous ?
-                                    (std::abs(t.shear) - previous) / (std::abs(t.trial) - previous) : 1.0;
-          out.time_peak[p] = rate_dt > 0 ? time - rate_dt * (1 - std::clamp(fraction, 0.0, 1.0)) : time;
+          const double fraction =
+            std::abs(t.trial) > previous ?
+              (std::abs(t.shear) - previous) / (std::abs(t.trial) - previous) :
+              1.0;
+          out.time_peak[p] =
+            rate_dt > 0 ?
+              time - rate_dt * (1 - std::clamp(fraction, 0.0, 1.0)) :
+              time;
         }
-      if (std::isnan(out.time_rate[p]) && std::abs(out.slip_rate[p]) > threshold)
+      if (std::isnan(out.time_rate[p]) &&
+          std::abs(out.slip_rate[p]) > threshold)
         out.time_rate[p] = time;
     }
 
-    std::string                          fs_expression, fd_expression, dc_expression;
-    double                               loading_factor = 100, threshold = 1e-3;
-    std::unique_ptr<Nucleation>          nucleation;
-    core::EdgeQuadrature                 quadrature;
-    std::vector<double>                  stiffness; ///< per interface [Pa/m]
-    std::vector<double>                  friction_s, friction_d, critical_slip, sigma_n0, tau0, previous_slip;
-    std::vector<laws::FaultPointState>   states;
-    FaultPoints                          out;
-    double                               previous_time = 0;
+    std::string                 fs_expression, fd_expression, dc_expression;
+    double                      loading_factor = 100, threshold = 1e-3;
+    std::unique_ptr<Nucleation> nucleation;
+    core::EdgeQuadrature        quadrature;
+    std::vector<double>         stiffness; ///< per interface [Pa/m]
+    std::vector<double> friction_s, friction_d, critical_slip, sigma_n0, tau0,
+      previous_slip;
+    std::vector<laws::FaultPointState> states;
+    FaultPoints                        out;
+    double                             previous_time = 0;
   };
 
-  FRACAS_REGISTER_PLUGIN(FaultLaw, SlipWeakeningFault, "slip weakening",
-                         "Linear slip-weakening friction f_s -> f_d over D_c on the total normal traction, "
-                         "no cohesion, FDEM elastic-loading springs before slip, open faces free, "
-                         "penalty contact; f_s, f_d, D_c functions of x, y; a nucleation model.")
+  FRACAS_REGISTER_PLUGIN(
+    FaultLaw,
+    SlipWeakeningFault,
+    "slip weakening",
+    "Linear slip-weakening friction f_s -> f_d over D_c on the total normal traction, "
+    "no cohesion, FDEM elastic-loading springs before slip, open faces free, "
+    "penalty contact; f_s, f_d, D_c functions of x, y; a nucleation model.")
 } // namespace fracas::interfaces

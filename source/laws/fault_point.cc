@@ -5,9 +5,14 @@
 namespace fracas::laws
 {
   FaultTraction
-  fault_point_traction(const SlipWeakening &friction, const double normal_stiffness, const double shear_stiffness,
-                       const double sigma_n0, const double tau0, const double opening, const double slip,
-                       FaultPointState &state)
+  fault_point_traction(const SlipWeakening &friction,
+                       const double         normal_stiffness,
+                       const double         shear_stiffness,
+                       const double         sigma_n0,
+                       const double         tau0,
+                       const double         opening,
+                       const double         slip,
+                       FaultPointState     &state)
   {
     FaultTraction t;
     t.normal = sigma_n0 + normal_stiffness * opening;
@@ -23,8 +28,8 @@ namespace fracas::laws
         t.shear            = 0;
         return t;
       }
-    state.open           = false;
-    const double trial    = tau0 + shear_stiffness * (slip - state.plastic_slip);
+    state.open         = false;
+    const double trial = tau0 + shear_stiffness * (slip - state.plastic_slip);
     const double strength = friction.strength(state.slip_path, t.normal);
     t.trial               = trial;
     if (std::abs(trial) <= strength)

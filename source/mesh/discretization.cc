@@ -39,13 +39,19 @@ namespace fracas::mesh
       "The gmsh mesh file for Source = file. Curves of the physical group named "
       "`fault' are the main fault, of `S0' the energy surface; every other "
       "physical curve group is outer boundary, its tag the boundary id.");
-    prm.declare_entry("Length unit", "m", Patterns::Selection("m|R_0"),
-                      "Unit of the lengths in Mesh/Rectangle and of the positions in the "
-                      "postprocessors (fault receivers, stations): metres, or R_0 of the depth "
-                      "model (Initial stress/Model = depth), as in the paper's figures.");
-    prm.declare_entry("Save mesh as", "", Patterns::FileName(Patterns::FileName::output),
-                      "For Source = rectangle: also write the generated mesh to this gmsh file "
-                      "(with the physical groups that Source = file reads back); empty: do not.");
+    prm.declare_entry(
+      "Length unit",
+      "m",
+      Patterns::Selection("m|R_0"),
+      "Unit of the lengths in Mesh/Rectangle and of the positions in the "
+      "postprocessors (fault receivers, stations): metres, or R_0 of the depth "
+      "model (Initial stress/Model = depth), as in the paper's figures.");
+    prm.declare_entry(
+      "Save mesh as",
+      "",
+      Patterns::FileName(Patterns::FileName::output),
+      "For Source = rectangle: also write the generated mesh to this gmsh file "
+      "(with the physical groups that Source = file reads back); empty: do not.");
     prm.enter_subsection("Rectangle");
     prm.declare_entry("x min",
                       "-10000",
@@ -192,14 +198,15 @@ namespace fracas::mesh
       double
       lap()
       {
-        const auto now = std::chrono::steady_clock::now();
-        const double s = std::chrono::duration<double>(now - last).count();
-        last           = now;
+        const auto   now = std::chrono::steady_clock::now();
+        const double s   = std::chrono::duration<double>(now - last).count();
+        last             = now;
         return s;
       }
 
     private:
-      std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+      std::chrono::steady_clock::time_point last =
+        std::chrono::steady_clock::now();
     };
 
     /// The serial triangulation of the mesh data, with fault, S_0 and boundary
@@ -255,8 +262,16 @@ namespace fracas::mesh
   Discretization::scale_lengths(const double s)
   {
     RectangleGeometry &g = rectangle;
-    for (double *length : {&g.x_min, &g.x_max, &g.y_min, &g.y_max, &g.fault_length, &g.s0_half_length,
-                           &g.s0_half_width, &g.h_fault, &g.h_far, &g.band_half_width})
+    for (double *length : {&g.x_min,
+                           &g.x_max,
+                           &g.y_min,
+                           &g.y_max,
+                           &g.fault_length,
+                           &g.s0_half_length,
+                           &g.s0_half_width,
+                           &g.h_fault,
+                           &g.h_far,
+                           &g.band_half_width})
       *length *= s;
   }
 
@@ -277,7 +292,8 @@ namespace fracas::mesh
     MeshData    data;
     std::string error;
     Stopwatch   clock;
-    double      seconds[5] = {0, 0, 0, 0, 0}; // gmsh, checks, serial, METIS, distribution
+    double      seconds[5] = {
+           0, 0, 0, 0, 0}; // gmsh, checks, serial, METIS, distribution
     if (root)
       try
         {
@@ -321,9 +337,10 @@ namespace fracas::mesh
     seconds[4]            = clock.lap();
     const double expected = (source == "file") ? 0.0 : rectangle.fault_length;
     if (root)
-      log << format_report(mesh_report, expected) << std::setprecision(3) << "Mesh setup: gmsh "
-          << seconds[0] << " s, checks " << seconds[1] << " s, serial triangulation " << seconds[2]
-          << " s, METIS " << seconds[3] << " s, distribution " << seconds[4] << " s\n"
+      log << format_report(mesh_report, expected) << std::setprecision(3)
+          << "Mesh setup: gmsh " << seconds[0] << " s, checks " << seconds[1]
+          << " s, serial triangulation " << seconds[2] << " s, METIS "
+          << seconds[3] << " s, distribution " << seconds[4] << " s\n"
           << std::flush;
   }
 } // namespace fracas::mesh

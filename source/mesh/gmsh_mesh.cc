@@ -4,8 +4,8 @@
 #include <gmsh.h>
 
 #include <cmath>
-#include <map>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <unordered_map>
@@ -215,19 +215,22 @@ namespace fracas::mesh
     {
       std::map<std::string, std::vector<int>> groups;
       for (const auto &[curve, info] : curve_class)
-        groups[info.tag == EdgeTag::fault          ? "fault" :
-               info.tag == EdgeTag::energy_surface ? "S0" :
-                                                     side_name[info.boundary_id]]
+        groups[info.tag == EdgeTag::fault ? "fault" :
+               info.tag == EdgeTag::energy_surface ?
+                                            "S0" :
+                                            side_name[info.boundary_id]]
           .push_back(curve);
       int tag = 1;
       for (const auto &[name, curves] : groups)
-        gmsh::model::setPhysicalName(1, gmsh::model::addPhysicalGroup(1, curves, tag++), name);
+        gmsh::model::setPhysicalName(
+          1, gmsh::model::addPhysicalGroup(1, curves, tag++), name);
       gmsh::vectorpair surfaces;
       gmsh::model::getEntities(surfaces, 2);
       std::vector<int> surface_tags;
       for (const auto &entry : surfaces)
         surface_tags.push_back(entry.second);
-      gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, surface_tags), "domain");
+      gmsh::model::setPhysicalName(
+        2, gmsh::model::addPhysicalGroup(2, surface_tags), "domain");
     }
   } // namespace
 
@@ -247,7 +250,9 @@ namespace fracas::mesh
     gmsh::model::getEntities(curves, 1);
     for (const auto &[dim, curve] : curves)
       for (const Edge &edge : curve_edges(curve, index_of_node))
-        if (const auto info = classify(g, mesh.vertices[edge.first], mesh.vertices[edge.second]))
+        if (const auto info = classify(g,
+                                       mesh.vertices[edge.first],
+                                       mesh.vertices[edge.second]))
           {
             mesh.tagged_edges[edge] = *info;
             curve_class.emplace(curve, *info);

@@ -34,8 +34,11 @@ namespace fracas::postprocess
       prm.enter_subsection("Exact displacement");
       Functions::ParsedFunction<2>::declare_parameters(prm, 2);
       prm.leave_subsection();
-      prm.declare_entry("Region", "1", Patterns::Anything(),
-                        "muparser expression of x, y: the error is measured where it is > 0.");
+      prm.declare_entry(
+        "Region",
+        "1",
+        Patterns::Anything(),
+        "muparser expression of x, y: the error is measured where it is > 0.");
     }
 
     void
@@ -53,7 +56,9 @@ namespace fracas::postprocess
         }
       catch (const ExceptionBase &e)
         {
-          throw InputError("Postprocessors/exact solution: an expression does not parse: " + describe(e));
+          throw InputError(
+            "Postprocessors/exact solution: an expression does not parse: " +
+            describe(e));
         }
     }
 
@@ -63,11 +68,13 @@ namespace fracas::postprocess
       const core::Cells &cells = simulator.offline_data().cells;
       const auto        &u     = simulator.integrator().displacement();
       exact.set_time(simulator.time());
-      double sums[5] = {0, 0, 0, 0, 0}; // |e|^2, |u_exact|^2, x |u|^2, |u|^2 (x > 0)
+      double sums[5] = {
+        0, 0, 0, 0, 0}; // |e|^2, |u_exact|^2, x |u|^2, |u|^2 (x > 0)
       for (std::uint32_t c = 0; c < cells.n_owned; ++c)
         for (unsigned int i = 0; i < 3; ++i)
           {
-            const Point<2> x(cells.coordinates[6 * c + 2 * i], cells.coordinates[6 * c + 2 * i + 1]);
+            const Point<2> x(cells.coordinates[6 * c + 2 * i],
+                             cells.coordinates[6 * c + 2 * i + 1]);
             if (region.value(x) <= 0)
               continue;
             const double w  = cells.area[c] / 3;
@@ -81,7 +88,9 @@ namespace fracas::postprocess
                 sums[3] += w * (ux * ux + uy * uy);
               }
           }
-      Utilities::MPI::sum(ArrayView<const double>(sums, 4), simulator.communicator(), ArrayView<double>(sums, 4));
+      Utilities::MPI::sum(ArrayView<const double>(sums, 4),
+                          simulator.communicator(),
+                          ArrayView<double>(sums, 4));
       const double error    = std::sqrt(sums[0]);
       const double relative = sums[1] > 0 ? error / std::sqrt(sums[1]) : 0.0;
       const double centroid = sums[3] > 0 ? sums[2] / sums[3] : 0.0;
@@ -90,7 +99,8 @@ namespace fracas::postprocess
       statistics.add("centroid_x", centroid);
       std::ostringstream line;
       line.precision(4);
-      line << "relative L2 error " << relative << ", centroid x " << centroid << " m";
+      line << "relative L2 error " << relative << ", centroid x " << centroid
+           << " m";
       return line.str();
     }
 
@@ -100,9 +110,10 @@ namespace fracas::postprocess
     std::string                  region_expression;
   };
 
-  FRACAS_REGISTER_POSTPROCESSOR(ExactSolution,
-                                "exact solution",
-                                "Columns l2_error, relative_l2_error of the displacement against an exact "
-                                "solution u(x, y, t) inside a region, and centroid_x of |u|^2 where x > 0 "
-                                "(the position of a right-going pulse) [m].")
+  FRACAS_REGISTER_POSTPROCESSOR(
+    ExactSolution,
+    "exact solution",
+    "Columns l2_error, relative_l2_error of the displacement against an exact "
+    "solution u(x, y, t) inside a region, and centroid_x of |u|^2 where x > 0 "
+    "(the position of a right-going pulse) [m].")
 } // namespace fracas::postprocess

@@ -31,18 +31,28 @@ namespace fracas::postprocess
     static void
     declare_parameters(ParameterHandler &prm)
     {
-      prm.declare_entry("Receivers", "3000, 6000, 9000, 12000", Patterns::List(Patterns::Double()),
-                        "x of the fault receivers [m]: the nearest fault integration point records.");
-      prm.declare_entry("Every n steps", "1", Patterns::Integer(1), "Receivers record every n-th step [-].");
-      prm.declare_entry("Slip rate field interval", "0.05", Patterns::Double(0),
-                        "Time between rows of fault/slip_rate_xt.csv [s]; 0: none.");
+      prm.declare_entry(
+        "Receivers",
+        "3000, 6000, 9000, 12000",
+        Patterns::List(Patterns::Double()),
+        "x of the fault receivers [m]: the nearest fault integration point records.");
+      prm.declare_entry("Every n steps",
+                        "1",
+                        Patterns::Integer(1),
+                        "Receivers record every n-th step [-].");
+      prm.declare_entry(
+        "Slip rate field interval",
+        "0.05",
+        Patterns::Double(0),
+        "Time between rows of fault/slip_rate_xt.csv [s]; 0: none.");
     }
 
     void
     parse_parameters(ParameterHandler &prm) override
     {
       receiver_x.clear();
-      for (const std::string &x : Utilities::split_string_list(prm.get("Receivers")))
+      for (const std::string &x :
+           Utilities::split_string_list(prm.get("Receivers")))
         receiver_x.push_back(Utilities::string_to_double(x));
       every          = prm.get_integer("Every n steps");
       field_interval = prm.get_double("Slip rate field interval");
@@ -57,8 +67,9 @@ namespace fracas::postprocess
     void
     initialize(const Simulator &simulator) override
     {
-      require(simulator.fault_law() != nullptr,
-              "Postprocessors/List of postprocessors: `fault' needs Interfaces/Fault law (not `none').");
+      require(
+        simulator.fault_law() != nullptr,
+        "Postprocessors/List of postprocessors: `fault' needs Interfaces/Fault law (not `none').");
       const auto    &pts  = simulator.fault_law()->points();
       const MPI_Comm comm = simulator.communicator();
       rank                = Utilities::MPI::this_mpi_process(comm);
@@ -68,7 +79,7 @@ namespace fracas::postprocess
       for (const double xr : receiver_x)
         {
           // The nearest reported point; ties to the lowest rank.
-          double best = std::numeric_limits<double>::max();
+          double best  = std::numeric_limits<double>::max();
           int    index = -1;
           for (std::size_t p = 0; p < pts.x.size(); ++p)
             if (pts.reported[p] && std::abs(pts.x[p] - xr) < best)
@@ -88,7 +99,8 @@ namespace fracas::postprocess
       if (rank == 0)
         {
           std::filesystem::create_directories(dir);
-          std::ofstream(dir + "/receivers.csv") << "t,x,slip,slip_rate,shear_traction,normal_traction\n";
+          std::ofstream(dir + "/receivers.csv")
+            << "t,x,slip,slip_rate,shear_traction,normal_traction\n";
           if (field_interval > 0)
             std::ofstream(dir + "/slip_rate_xt.csv") << "t,x,slip_rate\n";
         }
@@ -105,14 +117,21 @@ namespace fracas::postprocess
           if (mine[r] >= 0)
             {
               const std::size_t p = mine[r];
-              buffer.insert(buffer.end(), {simulator.time(), receiver_x[r], pts.slip[p], pts.slip_rate[p],
-                                           pts.shear[p], pts.normal[p]});
+              buffer.insert(buffer.end(),
+                            {simulator.time(),
+                             receiver_x[r],
+                             pts.slip[p],
+                             pts.slip_rate[p],
+                             pts.shear[p],
+                             pts.normal[p]});
             }
-      if (field_interval > 0 && simulator.time() >= next_field - 1e-6 * simulator.time_step())
+      if (field_interval > 0 &&
+          simulator.time() >= next_field - 1e-6 * simulator.time_step())
         {
           for (std::size_t p = 0; p < pts.x.size(); ++p)
             if (pts.reported[p])
-              field.insert(field.end(), {simulator.time(), pts.x[p], pts.slip_rate[p]});
+              field.insert(field.end(),
+                           {simulator.time(), pts.x[p], pts.slip_rate[p]});
           next_field += field_interval;
         }
     }
@@ -121,8 +140,9 @@ namespace fracas::postprocess
     execute(const Simulator &simulator, Statistics &statistics) override
     {
       flush(simulator);
-      const auto &pts = simulator.fault_law()->points();
-      double      front[2] = {std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()};
+      const auto &pts      = simulator.fault_law()->points();
+      double      front[2] = {std::numeric_limits<double>::max(),
+                              -std::numeric_limits<double>::max()};
       double      max_rate = 0, moment = 0;
       for (std::size_t p = 0; p < pts.x.size(); ++p)
         if (pts.reported[p])
@@ -147,8 +167,9 @@ namespace fracas::postprocess
       statistics.add("seismic_moment", moment);
       std::ostringstream line;
       line.precision(4);
-      line << "rupture " << (started ? front[0] : 0.0) << " .. " << (started ? front[1] : 0.0)
-           << " m, max slip rate " << max_rate << " m/s";
+      line << "rupture " << (started ? front[0] : 0.0) << " .. "
+           << (started ? front[1] : 0.0) << " m, max slip rate " << max_rate
+           << " m/s";
       return line.str();
     }
 
@@ -160,8 +181,11 @@ namespace fracas::postprocess
       std::vector<double> rows;
       for (std::size_t p = 0; p < pts.x.size(); ++p)
         if (pts.reported[p])
-          rows.insert(rows.end(), {pts.x[p], pts.time_peak[p], pts.time_rate[p], pts.slip[p]});
-      const auto all = Utilities::MPI::gather(simulator.communicator(), rows, 0);
+          rows.insert(
+            rows.end(),
+            {pts.x[p], pts.time_peak[p], pts.time_rate[p], pts.slip[p]});
+      const auto all =
+        Utilities::MPI::gather(simulator.communicator(), rows, 0);
       if (rank != 0)
         return;
       std::vector<std::array<double, 4>> sorted;
@@ -169,7 +193,8 @@ namespace fracas::postprocess
         for (std::size_t k = 0; k + 4 <= part.size(); k += 4)
           sorted.push_back({{part[k], part[k + 1], part[k + 2], part[k + 3]}});
       std::sort(sorted.begin(), sorted.end());
-      std::ofstream times(dir + "/rupture_time.csv"), slip(dir + "/final_slip.csv");
+      std::ofstream times(dir + "/rupture_time.csv"),
+        slip(dir + "/final_slip.csv");
       times << "x,t_peak_strength,t_slip_rate\n" << std::setprecision(10);
       slip << "x,slip\n" << std::setprecision(10);
       for (const auto &r : sorted)
@@ -190,9 +215,13 @@ namespace fracas::postprocess
     }
 
     void
-    append(const Simulator &simulator, std::vector<double> &rows, const unsigned int width, const std::string &name)
+    append(const Simulator     &simulator,
+           std::vector<double> &rows,
+           const unsigned int   width,
+           const std::string   &name)
     {
-      const auto all = Utilities::MPI::gather(simulator.communicator(), rows, 0);
+      const auto all =
+        Utilities::MPI::gather(simulator.communicator(), rows, 0);
       rows.clear();
       if (rank != 0)
         return;
@@ -217,10 +246,11 @@ namespace fracas::postprocess
     unsigned int        rank = 0;
   };
 
-  FRACAS_REGISTER_POSTPROCESSOR(FaultOutput,
-                                "fault",
-                                "The main fault: fault/receivers.csv (t,x,slip,slip_rate,shear_traction,"
-                                "normal_traction), fault/slip_rate_xt.csv, fault/rupture_time.csv "
-                                "(x,t_peak_strength,t_slip_rate), fault/final_slip.csv; statistics columns "
-                                "rupture_front_left/right [m], max_slip_rate [m/s], seismic_moment [N].")
+  FRACAS_REGISTER_POSTPROCESSOR(
+    FaultOutput,
+    "fault",
+    "The main fault: fault/receivers.csv (t,x,slip,slip_rate,shear_traction,"
+    "normal_traction), fault/slip_rate_xt.csv, fault/rupture_time.csv "
+    "(x,t_peak_strength,t_slip_rate), fault/final_slip.csv; statistics columns "
+    "rupture_front_left/right [m], max_slip_rate [m/s], seismic_moment [N].")
 } // namespace fracas::postprocess

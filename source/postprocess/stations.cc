@@ -30,9 +30,13 @@ namespace fracas::postprocess
     static void
     declare_parameters(ParameterHandler &prm)
     {
-      prm.declare_entry("Points", "", Patterns::Anything(),
+      prm.declare_entry("Points",
+                        "",
+                        Patterns::Anything(),
                         "Station positions `x1, y1; x2, y2; ...' [m].");
-      prm.declare_entry("Every n steps", "1", Patterns::Integer(1),
+      prm.declare_entry("Every n steps",
+                        "1",
+                        Patterns::Integer(1),
                         "Record at every n-th time step [-].");
     }
 
@@ -40,17 +44,20 @@ namespace fracas::postprocess
     parse_parameters(ParameterHandler &prm) override
     {
       points.clear();
-      for (const std::string &pair : Utilities::split_string_list(prm.get("Points"), ';'))
+      for (const std::string &pair :
+           Utilities::split_string_list(prm.get("Points"), ';'))
         {
           const auto xy = Utilities::split_string_list(pair, ',');
           try
             {
               require(xy.size() == 2, "");
-              points.push_back({{Utilities::string_to_double(xy[0]), Utilities::string_to_double(xy[1])}});
+              points.push_back({{Utilities::string_to_double(xy[0]),
+                                 Utilities::string_to_double(xy[1])}});
             }
           catch (...)
             {
-              throw InputError("Postprocessors/stations/Points: <" + pair + "> is not `x, y'.");
+              throw InputError("Postprocessors/stations/Points: <" + pair +
+                               "> is not `x, y'.");
             }
         }
       every = prm.get_integer("Every n steps");
@@ -71,19 +78,27 @@ namespace fracas::postprocess
           coordinate *= simulator.length_unit();
       for (std::size_t s = 0; s < points.size(); ++s)
         {
-          core::PointSource locator; // reuses the barycentric search
-          const std::uint64_t mine = locator.locate(simulator.offline_data(), points[s][0], points[s][1]);
+          core::PointSource   locator; // reuses the barycentric search
+          const std::uint64_t mine = locator.locate(simulator.offline_data(),
+                                                    points[s][0],
+                                                    points[s][1]);
           const std::uint64_t best = min_over_ranks(mine, comm);
           require(best != std::numeric_limits<std::uint64_t>::max(),
-                  "Postprocessors/stations/Points: station " + std::to_string(s) + " at (" +
-                    format_number(points[s][0]) + ", " + format_number(points[s][1]) + ") m is outside the mesh.");
+                  "Postprocessors/stations/Points: station " +
+                    std::to_string(s) + " at (" + format_number(points[s][0]) +
+                    ", " + format_number(points[s][1]) +
+                    ") m is outside the mesh.");
           if (mine == best)
-            local.push_back({s, locator.cell, {locator.weight[0], locator.weight[1], locator.weight[2]}});
+            local.push_back(
+              {s,
+               locator.cell,
+               {locator.weight[0], locator.weight[1], locator.weight[2]}});
         }
       file_name = simulator.output_directory() + "/stations/stations.csv";
       if (Utilities::MPI::this_mpi_process(comm) == 0)
         {
-          std::filesystem::create_directories(simulator.output_directory() + "/stations");
+          std::filesystem::create_directories(simulator.output_directory() +
+                                              "/stations");
           std::ofstream(file_name) << "t,station,x,y,ux,uy,vx,vy\n";
         }
       record(simulator);
@@ -125,23 +140,32 @@ namespace fracas::postprocess
         {
           double v[6];
           simulator.integrator().cell_velocity(l.cell, v);
-          std::vector<double> row = {simulator.time(), double(l.station), points[l.station][0], points[l.station][1],
-                                     0, 0, 0, 0};
+          std::vector<double> row = {simulator.time(),
+                                     double(l.station),
+                                     points[l.station][0],
+                                     points[l.station][1],
+                                     0,
+                                     0,
+                                     0,
+                                     0};
           for (unsigned int i = 0; i < 3; ++i)
             for (unsigned int d = 0; d < 2; ++d)
               {
-                row[4 + d] += l.weight[i] * u[6 * std::size_t(l.cell) + 2 * i + d];
+                row[4 + d] +=
+                  l.weight[i] * u[6 * std::size_t(l.cell) + 2 * i + d];
                 row[6 + d] += l.weight[i] * v[2 * i + d];
               }
           buffer.insert(buffer.end(), row.begin(), row.end());
         }
     }
 
-    /// Gathers the buffered rows on rank 0 and appends them, by time and station.
+    /// Gathers the buffered rows on rank 0 and appends them, by time and
+    /// station.
     void
     flush(const Simulator &simulator)
     {
-      const auto all = Utilities::MPI::gather(simulator.communicator(), buffer, 0);
+      const auto all =
+        Utilities::MPI::gather(simulator.communicator(), buffer, 0);
       buffer.clear();
       if (Utilities::MPI::this_mpi_process(simulator.communicator()) != 0)
         return;
@@ -153,8 +177,8 @@ namespace fracas::postprocess
       std::ofstream out(file_name, std::ios::app);
       out << std::setprecision(15);
       for (const auto &r : rows)
-        out << r[0] << "," << std::size_t(r[1]) << "," << r[2] << "," << r[3] << "," << r[4] << "," << r[5] << ","
-            << r[6] << "," << r[7] << "\n";
+        out << r[0] << "," << std::size_t(r[1]) << "," << r[2] << "," << r[3]
+            << "," << r[4] << "," << r[5] << "," << r[6] << "," << r[7] << "\n";
     }
 
     std::vector<std::array<double, 2>> points;
@@ -164,8 +188,9 @@ namespace fracas::postprocess
     std::string                        file_name;
   };
 
-  FRACAS_REGISTER_POSTPROCESSOR(Stations,
-                                "stations",
-                                "Receivers at given points: displacement and velocity every n steps in "
-                                "stations/stations.csv (t,station,x,y,ux,uy,vx,vy) [s, m, m/s].")
+  FRACAS_REGISTER_POSTPROCESSOR(
+    Stations,
+    "stations",
+    "Receivers at given points: displacement and velocity every n steps in "
+    "stations/stations.csv (t,station,x,y,ux,uy,vx,vy) [s, m, m/s].")
 } // namespace fracas::postprocess

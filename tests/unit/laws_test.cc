@@ -9,9 +9,11 @@ using namespace fracas::laws;
 
 namespace
 {
-  // TPV3: f_s = 0.677, f_d = 0.525, D_c = 0.4 m, sigma_n = -120 MPa, tau0 = 70 MPa.
+  // TPV3: f_s = 0.677, f_d = 0.525, D_c = 0.4 m, sigma_n = -120 MPa, tau0 = 70
+  // MPa.
   const SlipWeakening tpv3{0.677, 0.525, 0.4};
-  constexpr double    sigma_n0 = -120e6, tau0 = 70e6, k = 1e12; // k: stiff elastic loading [Pa/m]
+  constexpr double    sigma_n0 = -120e6, tau0 = 70e6,
+                   k = 1e12; // k: stiff elastic loading [Pa/m]
 } // namespace
 
 TEST(SlipWeakening, LinearFromStaticToDynamic)
@@ -27,7 +29,8 @@ TEST(SlipWeakening, LinearFromStaticToDynamic)
 TEST(FaultPoint, SticksBelowTheStrength)
 {
   FaultPointState state;
-  const auto      t = fault_point_traction(tpv3, k, k, sigma_n0, tau0, 0.0, 1e-6, state);
+  const auto      t =
+    fault_point_traction(tpv3, k, k, sigma_n0, tau0, 0.0, 1e-6, state);
   EXPECT_NEAR(t.shear, tau0 + k * 1e-6, 1e-6);
   EXPECT_NEAR(t.normal, sigma_n0, 1e-9);
   EXPECT_DOUBLE_EQ(state.plastic_slip, 0.0);
@@ -44,12 +47,12 @@ TEST(FaultPoint, WeakensWithSlipThenResidual)
   // Halfway to D_c: the strength is the average of peak and residual.
   state.slip_path    = 0.2;
   state.plastic_slip = 0.2;
-  t                  = fault_point_traction(tpv3, k, k, sigma_n0, tau0, 0.0, 0.3, state);
+  t = fault_point_traction(tpv3, k, k, sigma_n0, tau0, 0.0, 0.3, state);
   EXPECT_NEAR(t.shear, 0.601 * 120e6, 1e-3);
   // Beyond D_c: the residual f_d (-sigma_n).
   state.slip_path    = 1.0;
   state.plastic_slip = 1.0;
-  t                  = fault_point_traction(tpv3, k, k, sigma_n0, tau0, 0.0, 1.1, state);
+  t = fault_point_traction(tpv3, k, k, sigma_n0, tau0, 0.0, 1.1, state);
   EXPECT_NEAR(t.shear, 0.525 * 120e6, 1e-3);
 }
 
@@ -61,7 +64,8 @@ TEST(FaultPoint, OpensWithoutTractionAndRecontacts)
   EXPECT_TRUE(state.open);
   EXPECT_DOUBLE_EQ(t.normal, 0.0);
   EXPECT_DOUBLE_EQ(t.shear, 0.0);
-  // Closed again at the same slip: shear restarts from zero, contact by penalty.
+  // Closed again at the same slip: shear restarts from zero, contact by
+  // penalty.
   t = fault_point_traction(tpv3, k, k, sigma_n0, tau0, -1e-6, 0.01, state);
   EXPECT_FALSE(state.open);
   EXPECT_NEAR(t.normal, sigma_n0 - k * 1e-6, 1e-3);

@@ -32,8 +32,14 @@ namespace fracas::core
      * is set (else 0). With dt = 0 it only computes the forces.
      */
     double
-    advance_cells(std::uint32_t begin, std::uint32_t end, double dt, const double *inverse_mass, double *u,
-                  double *v, double *f, bool account) const;
+    advance_cells(std::uint32_t begin,
+                  std::uint32_t end,
+                  double        dt,
+                  const double *inverse_mass,
+                  double       *u,
+                  double       *v,
+                  double       *f,
+                  bool          account) const;
 
     /// Stress (xx, yy, xy) of cell c from its 6 displacements u_cell [Pa].
     void
@@ -61,8 +67,13 @@ namespace fracas::core
   private:
     template <bool damped, bool account>
     double
-    cell_loop(std::uint32_t begin, std::uint32_t end, double dt, const double *inverse_mass, double *u,
-              double *v, double *f) const;
+    cell_loop(std::uint32_t begin,
+              std::uint32_t end,
+              double        dt,
+              const double *inverse_mass,
+              double       *u,
+              double       *v,
+              double       *f) const;
 
     const OfflineData &data;
     double             density, lambda, mu;

@@ -22,8 +22,8 @@ namespace fracas::core
    */
   struct Cells
   {
-    unsigned int               n_owned = 0;
-    unsigned int               n_ghost = 0;
+    unsigned int n_owned = 0;
+    unsigned int n_ghost = 0;
     /// Owned cells [0, n_send) are face neighbours of other ranks' cells.
     unsigned int               n_send = 0;
     std::vector<std::uint64_t> global_index;
@@ -125,12 +125,18 @@ namespace fracas::core
     std::size_t
     memory_bytes() const
     {
-      const auto bytes = [](const auto &v) { return v.capacity() * sizeof(v[0]); };
-      return bytes(cells.global_index) + bytes(cells.area) + bytes(cells.gradient) + bytes(cells.coordinates) +
-             bytes(cells.size) + bytes(interfaces.cell_minus) + bytes(interfaces.cell_plus) +
-             bytes(interfaces.nodes) + bytes(interfaces.normal) + bytes(interfaces.length) +
-             bytes(interfaces.size) + bytes(interfaces.owned) + bytes(boundary.cell) + bytes(boundary.nodes) +
-             bytes(boundary.normal) + bytes(boundary.length) + bytes(boundary.boundary_id);
+      const auto bytes = [](const auto &v) {
+        return v.capacity() * sizeof(v[0]);
+      };
+      return bytes(cells.global_index) + bytes(cells.area) +
+             bytes(cells.gradient) + bytes(cells.coordinates) +
+             bytes(cells.size) + bytes(interfaces.cell_minus) +
+             bytes(interfaces.cell_plus) + bytes(interfaces.nodes) +
+             bytes(interfaces.normal) + bytes(interfaces.length) +
+             bytes(interfaces.size) + bytes(interfaces.owned) +
+             bytes(boundary.cell) + bytes(boundary.nodes) +
+             bytes(boundary.normal) + bytes(boundary.length) +
+             bytes(boundary.boundary_id);
     }
   };
 } // namespace fracas::core

@@ -12,7 +12,8 @@
 
 namespace fracas::core
 {
-  /// Energies that left the mechanical system, accumulated over the steps [J/m].
+  /// Energies that left the mechanical system, accumulated over the steps
+  /// [J/m].
   struct EnergyAccount
   {
     double viscous     = 0; ///< dissipated by the Munjiza damping
@@ -35,27 +36,41 @@ namespace fracas::core
   class TimeIntegrator
   {
   public:
-    TimeIntegrator(const OfflineData                                   &data,
-                   const ElasticOperator                               &op,
+    TimeIntegrator(const OfflineData                             &data,
+                   const ElasticOperator                         &op,
                    const std::vector<interfaces::InterfaceLaw *> &laws,
-                   const BoundaryConditions                            &boundary,
-                   const PointSource                                   &source,
-                   GhostExchange                                       &exchange,
-                   double                                               density);
+                   const BoundaryConditions                      &boundary,
+                   const PointSource                             &source,
+                   GhostExchange                                 &exchange,
+                   double                                         density);
 
-    /// Sum the dissipated, absorbed and source energies (else they cost nothing).
+    /// Sum the dissipated, absorbed and source energies (else they cost
+    /// nothing).
     void
     set_accounting(bool on)
     {
       accounting = on;
     }
 
-    /// The displacement u_n (6 per cell; set the initial one before initialize()).
-    std::vector<double> &displacement() { return u; }
-    const std::vector<double> &displacement() const { return u; }
+    /// The displacement u_n (6 per cell; set the initial one before
+    /// initialize()).
+    std::vector<double> &
+    displacement()
+    {
+      return u;
+    }
+    const std::vector<double> &
+    displacement() const
+    {
+      return u;
+    }
 
     /// Where to put the initial velocity before initialize().
-    std::vector<double> &initial_velocity() { return v; }
+    std::vector<double> &
+    initial_velocity()
+    {
+      return v;
+    }
 
     /// Computes F_0 and starts the leapfrog: v_{-1/2} from v_0.
     void
@@ -65,7 +80,8 @@ namespace fracas::core
     void
     step(double time, double dt);
 
-    /// The velocity at the current step, v_n (owned cells; computed when asked).
+    /// The velocity at the current step, v_n (owned cells; computed when
+    /// asked).
     const std::vector<double> &
     velocity() const;
 
@@ -78,13 +94,18 @@ namespace fracas::core
     energy_account() const;
 
     /// Nodal mass per cell, rho A / 3 (owned and ghost cells) [kg/m].
-    const std::vector<double> &nodal_mass() const { return mass; }
+    const std::vector<double> &
+    nodal_mass() const
+    {
+      return mass;
+    }
 
     /// Kinetic energy of the owned cells at the current step [J/m].
     double
     kinetic_energy() const;
 
-    /// Energy stored in the interfaces (each once over the ranks) and the boundary springs [J/m].
+    /// Energy stored in the interfaces (each once over the ranks) and the
+    /// boundary springs [J/m].
     double
     stored_interface_energy() const;
 
@@ -101,22 +122,24 @@ namespace fracas::core
 
     /// sum over the dashpot nodes of (a + b)^T C v (v the mid-step velocity).
     double
-    dashpot_work(const std::vector<double> &a, const std::vector<double> &b) const;
+    dashpot_work(const std::vector<double> &a,
+                 const std::vector<double> &b) const;
 
-    const OfflineData                            &data;
-    const ElasticOperator                        &op;
+    const OfflineData                      &data;
+    const ElasticOperator                  &op;
     std::vector<interfaces::InterfaceLaw *> laws;
-    const BoundaryConditions                     &boundary;
-    const PointSource                            &source;
-    GhostExchange                                &exchange;
-    std::vector<double>                           mass, inverse_mass;
-    std::vector<double>                           u, v, f; ///< u_n, v_{n-1/2}, F_n
-    double                                        half_step = 0;
-    bool                                          accounting = false;
-    EnergyAccount                                 account;
-    std::vector<double>                           dashpot_v_now; ///< v_n at the dashpot nodes (accounting)
-    mutable std::vector<double>                   v_now;
-    mutable bool                                  v_now_valid = false;
+    const BoundaryConditions               &boundary;
+    const PointSource                      &source;
+    GhostExchange                          &exchange;
+    std::vector<double>                     mass, inverse_mass;
+    std::vector<double>                     u, v, f; ///< u_n, v_{n-1/2}, F_n
+    double                                  half_step  = 0;
+    bool                                    accounting = false;
+    EnergyAccount                           account;
+    std::vector<double>
+      dashpot_v_now; ///< v_n at the dashpot nodes (accounting)
+    mutable std::vector<double> v_now;
+    mutable bool                v_now_valid = false;
   };
 } // namespace fracas::core
 

@@ -38,7 +38,8 @@ namespace fracas::initial_stress
     virtual std::array<double, 3>
     stress() const = 0;
 
-    /// R_0 of the model [m] if it defines one, else 0 (for Mesh/Length unit = R_0).
+    /// R_0 of the model [m] if it defines one, else 0 (for Mesh/Length unit =
+    /// R_0).
     virtual double
     process_zone_size() const
     {

@@ -16,16 +16,21 @@ namespace fracas::interfaces
    */
   struct FaultPoints
   {
-    std::vector<double>        x;             ///< position along the fault [m]
-    std::vector<double>        weight;        ///< length the point stands for (quadrature weight x edge length) [m]
-    std::vector<double>        slip;          ///< slip beyond the elastic-loading spring [m]
-    std::vector<double>        slip_rate;     ///< its rate [m/s]
-    std::vector<double>        shear;         ///< total shear traction [Pa]
-    std::vector<double>        normal;        ///< total normal traction [Pa]
-    std::vector<double>        peak_strength; ///< static strength f_s max(0, -sigma_n0) [Pa]
-    std::vector<double>        time_peak;     ///< first time the shear traction reached the peak strength [s]
-    std::vector<double>        time_rate;     ///< first time the slip rate exceeded the threshold [s]
-    std::vector<unsigned char> reported;      ///< 1: this rank reports the point (minus cell owned)
+    std::vector<double> x;      ///< position along the fault [m]
+    std::vector<double> weight; ///< length the point stands for (quadrature
+                                ///< weight x edge length) [m]
+    std::vector<double> slip;   ///< slip beyond the elastic-loading spring [m]
+    std::vector<double> slip_rate; ///< its rate [m/s]
+    std::vector<double> shear;     ///< total shear traction [Pa]
+    std::vector<double> normal;    ///< total normal traction [Pa]
+    std::vector<double>
+      peak_strength; ///< static strength f_s max(0, -sigma_n0) [Pa]
+    std::vector<double> time_peak; ///< first time the shear traction reached
+                                   ///< the peak strength [s]
+    std::vector<double>
+      time_rate; ///< first time the slip rate exceeded the threshold [s]
+    std::vector<unsigned char>
+      reported; ///< 1: this rank reports the point (minus cell owned)
   };
 
   /// An interface law for the main fault, with its points for the output.
@@ -53,9 +58,14 @@ namespace fracas::interfaces
       (void)prm;
     }
 
-    /// @p sigma_n: initial normal traction (< 0), @p tau0 initial shear traction, at x [m].
+    /// @p sigma_n: initial normal traction (< 0), @p tau0 initial shear
+    /// traction, at x [m].
     virtual void
-    apply(double x, double sigma_n, double &tau0, double &static_friction, double dynamic_friction) const = 0;
+    apply(double  x,
+          double  sigma_n,
+          double &tau0,
+          double &static_friction,
+          double  dynamic_friction) const = 0;
   };
 
   using NucleationRegistry = PluginRegistry<Nucleation>;

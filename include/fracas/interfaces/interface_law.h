@@ -31,7 +31,7 @@ namespace fracas::interfaces
     unsigned int             points_per_edge = 2;
     /// sigma0 (xx, yy, xy) [Pa]
     std::array<double, 3> initial_stress = {{0, 0, 0}};
-    Batch                    batch;
+    Batch                 batch;
   };
 
   /**
@@ -89,11 +89,17 @@ namespace fracas::interfaces
      * side at integration point q of interface i [Pa].
      */
     virtual void
-    traction_change(std::uint32_t i, unsigned int q, const double *u, double t[2]) const = 0;
+    traction_change(std::uint32_t i,
+                    unsigned int  q,
+                    const double *u,
+                    double        t[2]) const = 0;
 
     /// The total traction sigma0 . n + change at point q of interface i [Pa].
     void
-    total_traction(const std::uint32_t i, const unsigned int q, const double *u, double t[2]) const
+    total_traction(const std::uint32_t i,
+                   const unsigned int  q,
+                   const double       *u,
+                   double              t[2]) const
     {
       traction_change(i, q, u, t);
       const double nx = setup.data->interfaces.normal[2 * std::size_t(i)];
@@ -117,15 +123,16 @@ namespace fracas::interfaces
    */
   struct PointState
   {
-    std::vector<double> opening, slip;         ///< normal and tangential jump [m]
+    std::vector<double> opening, slip; ///< normal and tangential jump [m]
     std::vector<double> max_opening, max_slip; ///< history [m]
     std::vector<double> damage;                ///< D in [0, 1]
-    std::vector<double> dissipated;            ///< energy dissipated at the point [J/m]
+    std::vector<double> dissipated; ///< energy dissipated at the point [J/m]
 
     void
     resize(const std::size_t n_points)
     {
-      for (auto *v : {&opening, &slip, &max_opening, &max_slip, &damage, &dissipated})
+      for (auto *v :
+           {&opening, &slip, &max_opening, &max_slip, &damage, &dissipated})
         v->assign(n_points, 0.0);
     }
   };

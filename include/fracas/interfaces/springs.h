@@ -65,8 +65,13 @@ namespace fracas::interfaces
 
   /// The spring traction k [u] at quadrature point q.
   inline void
-  spring_traction(const core::EdgeQuadrature &q, const double k, const unsigned int point, const std::uint8_t *nodes,
-                  const double *um, const double *up, double t[2])
+  spring_traction(const core::EdgeQuadrature &q,
+                  const double                k,
+                  const unsigned int          point,
+                  const std::uint8_t         *nodes,
+                  const double               *um,
+                  const double               *up,
+                  double                      t[2])
   {
     for (unsigned int d = 0; d < 2; ++d)
       {

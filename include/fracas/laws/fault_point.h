@@ -8,18 +8,19 @@ namespace fracas::laws
   /// History of one fault integration point.
   struct FaultPointState
   {
-    double plastic_slip = 0; ///< slip beyond the elastic-loading spring [m] (signed)
-    double slip_path    = 0; ///< accumulated |slip| that weakens the friction [m]
-    bool   open         = false;
+    double plastic_slip =
+      0; ///< slip beyond the elastic-loading spring [m] (signed)
+    double slip_path = 0; ///< accumulated |slip| that weakens the friction [m]
+    bool   open      = false;
   };
 
   /// Total tractions at the point, tension positive [Pa].
   struct FaultTraction
   {
-    double normal  = 0;
-    double shear   = 0;
-    double trial   = 0;     ///< the uncapped trial shear traction [Pa]
-    bool   sliding = false; ///< the trial reached the strength: the point slides
+    double normal = 0;
+    double shear  = 0;
+    double trial  = 0;     ///< the uncapped trial shear traction [Pa]
+    bool sliding  = false; ///< the trial reached the strength: the point slides
   };
 
   /**

@@ -18,7 +18,8 @@ namespace fracas::laws
     friction(const double slip) const
     {
       const double s = slip < critical_slip ? slip : critical_slip;
-      return static_friction - (static_friction - dynamic_friction) * s / critical_slip;
+      return static_friction -
+             (static_friction - dynamic_friction) * s / critical_slip;
     }
 
     double

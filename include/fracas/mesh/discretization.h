@@ -76,7 +76,8 @@ namespace fracas::mesh
       return unit;
     }
 
-    /// Multiplies every length of the generated rectangle by @p metres_per_unit.
+    /// Multiplies every length of the generated rectangle by @p
+    /// metres_per_unit.
     void
     scale_lengths(double metres_per_unit);
 

@@ -26,7 +26,8 @@ namespace fracas::mesh
   /// Meshes the geometry with gmsh's frontal-Delaunay algorithm (OpenCASCADE
   /// kernel).
   MeshData
-  generate_rectangle(const RectangleGeometry &geometry, const std::string &save_as = "");
+  generate_rectangle(const RectangleGeometry &geometry,
+                     const std::string       &save_as = "");
 
   /**
    * Reads a gmsh file of first-order triangles. Curves of the physical group
