@@ -22,7 +22,8 @@ namespace fracas::postprocess
   /**
    * The main fault's output (needs Interfaces/Fault law): receivers,
    * slip-rate field, rupture times, final slip, and statistics columns. All
-   * in fault/ of the output directory; slip is u(+y) - u(-y) along +x beyond
+   * in fault/ of the output directory (receivers interpolated linearly
+   * between the integration points); slip is u(+y) - u(-y) along +x beyond
    * the elastic-loading spring, tractions total, tension positive.
    */
   class FaultOutput : public Interface
@@ -35,7 +36,7 @@ namespace fracas::postprocess
         "Receivers",
         "3000, 6000, 9000, 12000",
         Patterns::List(Patterns::Double()),
-        "x of the fault receivers [m]: the nearest fault integration point records.");
+        "x of the fault receivers [m], interpolated linearly between the fault integration points.");
       prm.declare_entry("Every n steps",
                         "1",
                         Patterns::Integer(1),
@@ -77,24 +78,7 @@ namespace fracas::postprocess
         x *= simulator.length_unit();
       mine.clear();
       for (const double xr : receiver_x)
-        {
-          // The nearest reported point; ties to the lowest rank.
-          double best  = std::numeric_limits<double>::max();
-          int    index = -1;
-          for (std::size_t p = 0; p < pts.x.size(); ++p)
-            if (pts.reported[p] && std::abs(pts.x[p] - xr) < best)
-              {
-                best  = std::abs(pts.x[p] - xr);
-                index = p;
-              }
-          struct
-          {
-            double distance;
-            int    rank;
-          } local{best, int(rank)}, global{};
-          MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm);
-          mine.push_back(global.rank == int(rank) ? index : -1);
-        }
+        mine.push_back(locate(pts, xr, comm));
       dir = simulator.output_directory() + "/fault";
       if (rank == 0)
         {
@@ -114,16 +98,19 @@ namespace fracas::postprocess
       const auto &pts = simulator.fault_law()->points();
       if (simulator.step_number() % every == 0)
         for (std::size_t r = 0; r < mine.size(); ++r)
-          if (mine[r] >= 0)
+          if (mine[r].left >= 0)
             {
-              const std::size_t p = mine[r];
+              const Receiver &c = mine[r];
+              const auto mix = [&](const std::vector<double> &v) {
+                return (1 - c.weight) * v[c.left] + c.weight * v[c.right];
+              };
               buffer.insert(buffer.end(),
                             {simulator.time(),
                              receiver_x[r],
-                             pts.slip[p],
-                             pts.slip_rate[p],
-                             pts.shear[p],
-                             pts.normal[p]});
+                             mix(pts.slip),
+                             mix(pts.slip_rate),
+                             mix(pts.shear),
+                             mix(pts.normal)});
             }
       if (field_interval > 0 &&
           simulator.time() >= next_field - 1e-6 * simulator.time_step())
@@ -240,7 +227,55 @@ namespace fracas::postprocess
     std::vector<double> receiver_x;
     unsigned int        every          = 1;
     double              field_interval = 0.05, next_field = 0;
-    std::vector<int>    mine;
+    /// A receiver on this rank: linear interpolation between two points.
+    struct Receiver
+    {
+      int    left = -1, right = -1; ///< point indices; -1: on another rank
+      double weight = 0;            ///< of the right point
+    };
+
+    /**
+     * The points that bracket x on this rank (interpolated linearly), else
+     * the nearest; the rank that does best takes the receiver (ties to the
+     * lowest rank).
+     */
+    static Receiver
+    locate(const interfaces::FaultPoints &pts, const double x, const MPI_Comm comm)
+    {
+      int left = -1, right = -1, nearest = -1;
+      for (std::size_t p = 0; p < pts.x.size(); ++p)
+        if (pts.reported[p])
+          {
+            if (pts.x[p] <= x && (left < 0 || pts.x[p] > pts.x[left]))
+              left = p;
+            if (pts.x[p] >= x && (right < 0 || pts.x[p] < pts.x[right]))
+              right = p;
+            if (nearest < 0 || std::abs(pts.x[p] - x) < std::abs(pts.x[nearest] - x))
+              nearest = p;
+          }
+      Receiver mine;
+      double   badness = std::numeric_limits<double>::max();
+      if (left >= 0 && right >= 0)
+        {
+          const double width = pts.x[right] - pts.x[left];
+          mine               = {left, right, width > 0 ? (x - pts.x[left]) / width : 0.0};
+          badness            = 0.5 * width; // any bracket beats a nearest point further than it
+        }
+      else if (nearest >= 0)
+        {
+          mine    = {nearest, nearest, 0.0};
+          badness = 1e6 + std::abs(pts.x[nearest] - x);
+        }
+      struct
+      {
+        double badness;
+        int    rank;
+      } local{badness, int(Utilities::MPI::this_mpi_process(comm))}, global{};
+      MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm);
+      return global.rank == local.rank ? mine : Receiver();
+    }
+
+    std::vector<Receiver> mine;
     std::vector<double> buffer, field;
     std::string         dir;
     unsigned int        rank = 0;
