@@ -230,3 +230,12 @@ set_tests_properties(fault/tpv3-2d PROPERTIES DEPENDS fault/tpv3-2d-run)
 fracas_test(fault/depth-model-r0-units ${CHECK} figures --expected ${CMAKE_CURRENT_SOURCE_DIR}/mesh/depth-r0.expected
   --select "^(Mesh:|Mesh check: fault|Interfaces|Initial stress|Depth model)" --rtol 1e-6 --atol 1e-9
   -- ${FRACAS} ${CMAKE_CURRENT_SOURCE_DIR}/depth-r0.prm --output output-depth-r0)
+
+# The energy balance closes with a dynamic rupture: the work of the fault's
+# tractions on the cells is accounted (TPV3 at 200 m, 6 s: residual ~6e-6).
+fracas_test(fault/energy-balance-with-rupture ${CMAKE_COMMAND} -DFRACAS=${FRACAS}
+  -DCHECK=${Python3_EXECUTABLE}$<SEMICOLON>${CMAKE_CURRENT_SOURCE_DIR}/check.py
+  -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm -DOUT=output-tpv3-energy "-DCOUPLING=interior penalty"
+  "-DEXTRA=--set$<SEMICOLON>Mesh/Rectangle/Fault element size=200$<SEMICOLON>--set$<SEMICOLON>Time/End time=6$<SEMICOLON>--set$<SEMICOLON>Postprocessors/List of postprocessors=fault, energy"
+  "-DCHECK_ARGS=column-bound$<SEMICOLON>--columns$<SEMICOLON>energy_balance_residual$<SEMICOLON>--abs$<SEMICOLON>--use-max$<SEMICOLON>--rtol$<SEMICOLON>1e-4"
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)

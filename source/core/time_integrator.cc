@@ -238,4 +238,12 @@ namespace fracas::core
       energy += law->stored_energy(u.data());
     return energy;
   }
+  double
+  TimeIntegrator::interface_work() const
+  {
+    double work = 0;
+    for (const auto *law : laws)
+      work += law->work_on_bulk();
+    return work;
+  }
 } // namespace fracas::core

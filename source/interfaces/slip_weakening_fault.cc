@@ -259,6 +259,8 @@ namespace fracas::interfaces
                       &previous_slip})
         v->assign(n, 0.0);
       states.assign(n, laws::FaultPointState());
+      previous_jump.assign(2 * n, 0.0);
+      previous_force.assign(2 * n, 0.0);
       for (auto *v : {&out.x,
                       &out.weight,
                       &out.slip,
@@ -357,6 +359,15 @@ namespace fracas::interfaces
               const double w  = quadrature.w[q] * in.length[i];
               const double fx = w * (dn * nx + dt * tx),
                            fy = w * (dn * ny + dt * ty);
+              // Work on the cells, the leapfrog energy identity:
+              // -1/2 (F_n + F_n+1) . (jump_n+1 - jump_n), once over the ranks.
+              if (started && (in.owned[i] & 1))
+                work -= 0.5 * ((previous_force[2 * p] + fx) * (jx - previous_jump[2 * p]) +
+                               (previous_force[2 * p + 1] + fy) * (jy - previous_jump[2 * p + 1]));
+              previous_force[2 * p]     = fx;
+              previous_force[2 * p + 1] = fy;
+              previous_jump[2 * p]      = jx;
+              previous_jump[2 * p + 1]  = jy;
               force[m + 2 * nodes[0]] += (1 - s) * fx;
               force[m + 2 * nodes[0] + 1] += (1 - s) * fy;
               force[m + 2 * nodes[1]] += s * fx;
@@ -369,43 +380,21 @@ namespace fracas::interfaces
             }
         }
       previous_time = time;
+      started       = true;
     }
 
     double
-    stored_energy(const double *u) const override
+    stored_energy(const double *) const override
     {
-      // The elastic-loading springs: 1/2 k |jump - plastic slip|^2 while
-      // closed.
-      const core::Interfaces &in     = setup.data->interfaces;
-      double                  energy = 0;
-      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
-        {
-          if (!(in.owned[i] & 1))
-            continue;
-          const std::size_t b       = i - setup.batch.begin;
-          const std::size_t m       = 6 * std::size_t(in.cell_minus[i]),
-                            pl      = 6 * std::size_t(in.cell_plus[i]);
-          const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
-          const double        nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
-          for (unsigned int q = 0; q < quadrature.n; ++q)
-            {
-              const std::size_t p = b * quadrature.n + q;
-              if (states[p].open)
-                continue;
-              const double s = quadrature.s[q];
-              double       j[2];
-              for (unsigned int d = 0; d < 2; ++d)
-                j[d] = (1 - s) *
-                         (u[pl + 2 * nodes[2] + d] - u[m + 2 * nodes[0] + d]) +
-                       s * (u[pl + 2 * nodes[3] + d] - u[m + 2 * nodes[1] + d]);
-              const double opening = j[0] * nx + j[1] * ny,
-                           slip =
-                             j[0] * ny - j[1] * nx - states[p].plastic_slip;
-              energy += 0.5 * quadrature.w[q] * in.length[i] * stiffness[b] *
-                        (opening * opening + slip * slip);
-            }
-        }
-      return energy;
+      // Friction is not derived from a stored energy: the fault's forces
+      // (springs included) are accounted as work, see work_on_bulk().
+      return 0;
+    }
+
+    double
+    work_on_bulk() const override
+    {
+      return work;
     }
 
     void
@@ -504,6 +493,9 @@ namespace fracas::interfaces
     std::vector<laws::FaultPointState> states;
     FaultPoints                        out;
     double                             previous_time = 0;
+    std::vector<double>                previous_jump, previous_force; ///< 2 per point
+    double                             work    = 0;
+    bool                               started = false;
   };
 
   FRACAS_REGISTER_PLUGIN(

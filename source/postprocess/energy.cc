@@ -14,8 +14,9 @@ namespace fracas::postprocess
    * The discrete energy of the whole domain at each output step and its
    * balance: kinetic + strain (of the change) + stored in interfaces and
    * boundary springs, against what the damping dissipated, the dashpots
-   * absorbed and the source put in since t = 0. Asks the integrator to sum
-   * those (otherwise not summed).
+   * absorbed, the source put in and the friction on the fault did on the
+   * cells since t = 0. Asks the integrator to sum those (otherwise not
+   * summed).
    */
   class Energy : public Interface
   {
@@ -46,12 +47,14 @@ namespace fracas::postprocess
       const double viscous   = sum(account.viscous);
       const double absorbed  = sum(account.absorbed);
       const double source    = sum(account.source_work);
+      const double fault     = sum(ti.interface_work());
       const double total     = kinetic + strain + interface;
       if (simulator.step_number() == 0)
         initial_total = total;
       const double residual =
-        total + viscous + absorbed - source - initial_total;
-      const double scale = std::max({initial_total, source, 1e-300});
+        total + viscous + absorbed - source - fault - initial_total;
+      const double scale =
+        std::max({initial_total, source, std::abs(fault), 1e-300});
 
       statistics.add("kinetic_energy", kinetic);
       statistics.add("strain_energy", strain);
@@ -60,6 +63,7 @@ namespace fracas::postprocess
       statistics.add("viscous_dissipation", viscous);
       statistics.add("absorbed_energy", absorbed);
       statistics.add("source_work", source);
+      statistics.add("interface_work", fault);
       statistics.add("energy_balance_residual", residual / scale);
       statistics.add("max_speed", max_speed(simulator));
       std::ostringstream line;
@@ -90,6 +94,7 @@ namespace fracas::postprocess
     "energy",
     "Columns kinetic_energy, strain_energy, interface_energy, total_energy, "
     "viscous_dissipation, absorbed_energy, source_work [J/m], "
+    "interface_work (of friction on the cells), "
     "energy_balance_residual (relative to the initial energy or the source "
     "work) and max_speed [m/s], for the whole domain at each output step.")
 } // namespace fracas::postprocess

@@ -104,6 +104,10 @@ namespace fracas::core
     double
     kinetic_energy() const;
 
+    /// Work of the interface laws' non-elastic forces on the cells so far [J/m].
+    double
+    interface_work() const;
+
     /// Energy stored in the interfaces (each once over the ranks) and the
     /// boundary springs [J/m].
     double

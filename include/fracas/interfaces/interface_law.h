@@ -85,6 +85,17 @@ namespace fracas::interfaces
                            std::vector<double>       &row_sums) const = 0;
 
     /**
+     * Work done on the cells by forces that do not derive from a stored
+     * energy (friction), summed over the steps with the leapfrog energy
+     * identity, each point once over the ranks [J/m]. 0 for elastic laws.
+     */
+    virtual double
+    work_on_bulk() const
+    {
+      return 0;
+    }
+
+    /**
      * The change of traction (x, y) that the plus side exerts on the minus
      * side at integration point q of interface i [Pa].
      */
