@@ -43,6 +43,25 @@ namespace fracas::core
     source.add_force(time, f.data());
   }
 
+  namespace
+  {
+    /// Solves (m I + h C) (vx, vy) = (rx, ry) for one dashpot node.
+    inline void
+    solve_dashpot_node(const BoundaryConditions::NodeMatrix &d,
+                       const double                          m,
+                       const double                          h,
+                       const double                          rx,
+                       const double                          ry,
+                       double                               &vx,
+                       double                               &vy)
+    {
+      const double axx = m + h * d.xx, ayy = m + h * d.yy, axy = h * d.xy;
+      const double det = axx * ayy - axy * axy;
+      vx               = (ayy * rx - axy * ry) / det;
+      vy               = (axx * ry - axy * rx) / det;
+    }
+  } // namespace
+
   void
   TimeIntegrator::apply_dashpots(const double dt)
   {
@@ -56,12 +75,10 @@ namespace fracas::core
         const double rx = m * vx - h * (d.xx * vx + d.xy * vy) + dt * f[d.dof];
         const double ry =
           m * vy - h * (d.xy * vx + d.yy * vy) + dt * f[d.dof + 1];
-        const double axx = m + h * d.xx, ayy = m + h * d.yy, axy = h * d.xy;
-        const double det = axx * ayy - axy * axy;
-        const double nx  = (ayy * rx - axy * ry) / det,
-                     ny  = (axx * ry - axy * rx) / det;
-        f[d.dof]         = m * (nx - vx) / dt;
-        f[d.dof + 1]     = m * (ny - vy) / dt;
+        double nx, ny;
+        solve_dashpot_node(d, m, h, rx, ry, nx, ny);
+        f[d.dof]     = m * (nx - vx) / dt;
+        f[d.dof + 1] = m * (ny - vy) / dt;
       }
   }
 
@@ -73,15 +90,11 @@ namespace fracas::core
     out.resize(2 * dashpots.size());
     for (std::size_t k = 0; k < dashpots.size(); ++k)
       {
-        const auto  &d   = dashpots[k];
-        const double m   = mass[d.dof / dofs_per_cell];
-        const double rx  = m * v[d.dof] + half_step * f[d.dof],
-                     ry  = m * v[d.dof + 1] + half_step * f[d.dof + 1];
-        const double axx = m + half_step * d.xx, ayy = m + half_step * d.yy,
-                     axy = half_step * d.xy;
-        const double det = axx * ayy - axy * axy;
-        out[2 * k]       = (ayy * rx - axy * ry) / det;
-        out[2 * k + 1]   = (axx * ry - axy * rx) / det;
+        const auto  &d  = dashpots[k];
+        const double m  = mass[d.dof / dofs_per_cell];
+        const double rx = m * v[d.dof] + half_step * f[d.dof],
+                     ry = m * v[d.dof + 1] + half_step * f[d.dof + 1];
+        solve_dashpot_node(d, m, half_step, rx, ry, out[2 * k], out[2 * k + 1]);
       }
   }
 
