@@ -1,3 +1,4 @@
+#include <fracas/core/constant_strain.h>
 #include <fracas/core/elastic_operator.h>
 
 #include <algorithm>
@@ -24,18 +25,6 @@ namespace fracas::core
       }
   }
 
-  namespace
-  {
-    /// Strain (xx, yy, engineering xy) of a cell from its 6 nodal values.
-    inline void
-    strain(const double *gx, const double *gy, const double *u, double e[3])
-    {
-      e[0] = gx[0] * u[0] + gx[1] * u[2] + gx[2] * u[4];
-      e[1] = gy[0] * u[1] + gy[1] * u[3] + gy[2] * u[5];
-      e[2] = gy[0] * u[0] + gy[1] * u[2] + gy[2] * u[4] + gx[0] * u[1] +
-             gx[1] * u[3] + gx[2] * u[5];
-    }
-  } // namespace
 
   void
   ElasticOperator::cell_stress(const double       *u,
@@ -44,10 +33,8 @@ namespace fracas::core
   {
     const double *gx = &data.cells.gradient[6 * std::size_t(c)];
     double        e[3];
-    strain(gx, gx + 3, u, e);
-    stress[0] = lambda * (e[0] + e[1]) + 2 * mu * e[0];
-    stress[1] = lambda * (e[0] + e[1]) + 2 * mu * e[1];
-    stress[2] = mu * e[2];
+    triangle_strain(gx, gx + 3, u, e);
+    plane_strain_stress(lambda, mu, e, stress);
   }
 
   template <bool damped, bool account>
@@ -74,7 +61,7 @@ namespace fracas::core
         // and G_n+1 from v_n+1/2.
         double rate_old[3] = {0, 0, 0};
         if constexpr (damped && account)
-          strain(gx, gy, vc, rate_old);
+          triangle_strain(gx, gy, vc, rate_old);
         const double step_over_mass = dt * inverse_mass[c];
         for (unsigned int k = 0; k < 6; ++k)
           {
@@ -82,16 +69,15 @@ namespace fracas::core
             uc[k] += dt * vc[k];
           }
         double e[3];
-        strain(gx, gy, uc, e);
-        double s[3] = {lambda * (e[0] + e[1]) + 2 * mu * e[0],
-                       lambda * (e[0] + e[1]) + 2 * mu * e[1],
-                       mu * e[2]};
+        triangle_strain(gx, gy, uc, e);
+        double s[3];
+        plane_strain_stress(lambda, mu, e, s);
         if constexpr (damped)
           {
             // Viscous stress eta * sym(grad v): eta (edot_xx, edot_yy,
             // gammadot_xy / 2).
             double rate[3];
-            strain(gx, gy, vc, rate);
+            triangle_strain(gx, gy, vc, rate);
             const double eta = viscosity[c];
             s[0] += eta * rate[0];
             s[1] += eta * rate[1];
@@ -137,7 +123,7 @@ namespace fracas::core
       {
         const double *gx = &data.cells.gradient[6 * std::size_t(c)];
         double        e[3], s[3];
-        strain(gx, gx + 3, u + 6 * std::size_t(c), e);
+        triangle_strain(gx, gx + 3, u + 6 * std::size_t(c), e);
         cell_stress(u + 6 * std::size_t(c), c, s);
         energy +=
           0.5 * data.cells.area[c] * (s[0] * e[0] + s[1] * e[1] + s[2] * e[2]);

@@ -5,6 +5,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <fracas/core/constant_strain.h>
 #include <fracas/core/edge_quadrature.h>
 #include <fracas/interfaces/registry.h>
 #include <fracas/interfaces/springs.h>
@@ -266,15 +267,10 @@ namespace fracas::interfaces
     void
     stress(const std::uint32_t cell, const double *u, double s[3]) const
     {
-      const double *gx  = &setup.data->cells.gradient[6 * std::size_t(cell)];
-      const double *gy  = gx + 3;
-      const double  exx = gx[0] * u[0] + gx[1] * u[2] + gx[2] * u[4];
-      const double  eyy = gy[0] * u[1] + gy[1] * u[3] + gy[2] * u[5];
-      const double  gxy = gy[0] * u[0] + gy[1] * u[2] + gy[2] * u[4] +
-                         gx[0] * u[1] + gx[1] * u[3] + gx[2] * u[5];
-      s[0] = lambda * (exx + eyy) + 2 * mu * exx;
-      s[1] = lambda * (exx + eyy) + 2 * mu * eyy;
-      s[2] = mu * gxy;
+      const double *gx = &setup.data->cells.gradient[6 * std::size_t(cell)];
+      double        e[3];
+      core::triangle_strain(gx, gx + 3, u, e);
+      core::plane_strain_stress(lambda, mu, e, s);
     }
 
     /// {sigma} n of interface i.

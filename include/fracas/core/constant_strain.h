@@ -1,0 +1,36 @@
+#ifndef fracas_core_constant_strain_h
+#define fracas_core_constant_strain_h
+
+namespace fracas::core
+{
+  /**
+   * Strain (xx, yy, engineering xy) of a constant-strain triangle from its 6
+   * nodal values (node-major) and shape-function gradients gx, gy.
+   */
+  inline void
+  triangle_strain(const double *gx,
+                  const double *gy,
+                  const double *u,
+                  double        e[3])
+  {
+    e[0] = gx[0] * u[0] + gx[1] * u[2] + gx[2] * u[4];
+    e[1] = gy[0] * u[1] + gy[1] * u[3] + gy[2] * u[5];
+    e[2] = gy[0] * u[0] + gy[1] * u[2] + gy[2] * u[4] + gx[0] * u[1] +
+           gx[1] * u[3] + gx[2] * u[5];
+  }
+
+  /// Plane-strain isotropic stress (xx, yy, xy) of a strain (xx, yy,
+  /// engineering xy).
+  inline void
+  plane_strain_stress(const double lambda,
+                      const double mu,
+                      const double e[3],
+                      double       s[3])
+  {
+    s[0] = lambda * (e[0] + e[1]) + 2 * mu * e[0];
+    s[1] = lambda * (e[0] + e[1]) + 2 * mu * e[1];
+    s[2] = mu * e[2];
+  }
+} // namespace fracas::core
+
+#endif
