@@ -274,9 +274,16 @@ namespace fracas
           line += (line.empty() ? "" : ", ") + text;
       }
     statistics.end_row();
+    // Progress: wall time so far and the estimated time to the end.
+    const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+    const double remaining = current_time > 0 ?
+                               wall * (time_parameters.end_time - current_time) / current_time :
+                               0.0;
     pcout << std::setprecision(5) << "t = " << std::setw(10) << current_time
-          << " s, step " << std::setw(7) << current_step
-          << (line.empty() ? "" : ": ") << line << "\n";
+          << " s, step " << std::setw(7) << current_step << std::setprecision(3)
+          << " (wall " << wall << " s, ETA " << std::max(remaining, 0.0) << " s)"
+          << std::setprecision(5) << (line.empty() ? "" : ": ") << line << "\n";
   }
 
   void
@@ -308,9 +315,10 @@ namespace fracas
     const double interval    = time_parameters.output_interval;
     double       next_output = 0;
     const auto due = [&]() { return current_time >= next_output - 1e-6 * dt; };
+    loop_start = std::chrono::steady_clock::now();
     output();
     next_output += interval;
-    const auto          start     = std::chrono::steady_clock::now();
+    const auto          start     = loop_start;
     const unsigned long max_steps = time_parameters.max_steps > 0 ?
                                       time_parameters.max_steps :
                                       std::numeric_limits<unsigned long>::max();

@@ -21,6 +21,7 @@
 #include <fracas/postprocess/interface.h>
 
 #include <array>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
@@ -201,6 +202,7 @@ namespace fracas
     double                                dt           = 0;
     double                                stable_dt    = 0;
     std::unique_ptr<dealii::TimerOutput>  timer;
+    std::chrono::steady_clock::time_point loop_start;
   };
 } // namespace fracas
 
