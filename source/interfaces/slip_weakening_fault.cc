@@ -72,7 +72,7 @@ namespace fracas::interfaces
 
   /**
    * The paper's patch |x| <= L_c / 2 whose static friction is just below
-   * tau0 / (-sigma_n): a step, or (smooth) a Gaussian dip of that depth,
+   * tau0 / (-sigma_n): a step, or (smooth) with Gaussian flanks beyond the edges,
    * which avoids wing cracks at the patch edges for large S.
    */
   class WeakPatch : public Nucleation
@@ -121,11 +121,13 @@ namespace fracas::interfaces
             static_friction = inside;
           return;
         }
-      // Gaussian of standard deviation L_c / 4: the dip is 1/e^2 deep at the
-      // patch edges.
-      const double sd = 0.25 * length;
-      static_friction = static_friction - (static_friction - inside) *
-                                            std::exp(-0.5 * x * x / (sd * sd));
+      // The patch with Gaussian flanks: f_s inside |x| <= L_c / 2, rising
+      // as exp(-(d / w)^2), d the distance beyond the edge, w = L_c / 10,
+      // so the strength has no jump (and no kink) at the patch edges.
+      const double width    = 0.1 * length;
+      const double distance = std::max(0.0, std::abs(x) - 0.5 * length);
+      const double weight   = std::exp(-(distance * distance) / (width * width));
+      static_friction       = static_friction - (static_friction - inside) * weight;
     }
 
   protected:
@@ -156,8 +158,8 @@ namespace fracas::interfaces
     Nucleation,
     SmoothWeakPatch,
     "smooth weak patch",
-    "A Gaussian dip of f_s to just below tau0 / (-sigma_n), standard deviation L_c/4: "
-    "no wing cracks at the patch edges for large S.")
+    "The weak patch with Gaussian flanks (f_s rises as exp(-(d/w)^2) beyond |x| = L_c/2, "
+    "w = L_c/10): no strength jump, so no wing cracks at the patch edges for large S.")
 
   // -------------------------------------------------------------- fault law
 
