@@ -239,3 +239,17 @@ fracas_test(fault/energy-balance-with-rupture ${CMAKE_COMMAND} -DFRACAS=${FRACAS
   "-DEXTRA=--set$<SEMICOLON>Mesh/Rectangle/Fault element size=200$<SEMICOLON>--set$<SEMICOLON>Time/End time=6$<SEMICOLON>--set$<SEMICOLON>Postprocessors/List of postprocessors=fault, energy"
   "-DCHECK_ARGS=column-bound$<SEMICOLON>--columns$<SEMICOLON>energy_balance_residual$<SEMICOLON>--abs$<SEMICOLON>--use-max$<SEMICOLON>--rtol$<SEMICOLON>1e-4"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
+
+# The paper's nucleation at 2 km, S = 0.7 (h = 0.2 R_0, 5 s): the weak patch
+# and the smooth weak patch (L = 3000 m > the Griffith length 2486 m) both
+# nucleate and the rupture runs away (measured fronts at 5 s: 6.0 and 7.7 km).
+foreach(model "weak patch" "smooth weak patch")
+  string(REPLACE " " "-" tag ${model})
+  fracas_test(fault/nucleation-${tag} ${CMAKE_COMMAND} -DFRACAS=${FRACAS}
+    -DCHECK=${Python3_EXECUTABLE}$<SEMICOLON>${CMAKE_CURRENT_SOURCE_DIR}/check.py
+    -DPRM=${CMAKE_SOURCE_DIR}/prm/depth-2km-S0.7-no-damage.prm -DOUT=output-nucleation-${tag}
+    "-DCOUPLING=interior penalty"
+    "-DEXTRA=--set$<SEMICOLON>Mesh/Rectangle/Fault element size=0.2$<SEMICOLON>--set$<SEMICOLON>Time/End time=5$<SEMICOLON>--set$<SEMICOLON>Interfaces/slip weakening/Nucleation/Model=${model}$<SEMICOLON>--set$<SEMICOLON>Interfaces/slip weakening/Nucleation/${model}/Length=3000"
+    "-DCHECK_ARGS=column-bound$<SEMICOLON>--columns$<SEMICOLON>rupture_front_right$<SEMICOLON>--at-least$<SEMICOLON>5000"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
+endforeach()

@@ -280,6 +280,10 @@ def column_bound(args):
     if args.reference_max:
         reference = max(float(r[args.reference]) for r in rows)
     ratio = value / reference
+    if args.at_least is not None:
+        check(math.isfinite(ratio) and ratio >= args.at_least,
+              f"{'max' if args.use_max else 'final'} {args.columns} = {ratio:.4g} >= {args.at_least}")
+        return
     check(math.isfinite(ratio) and ratio <= args.rtol,
           f"{'max' if args.use_max else 'final'} {args.columns} / {args.reference or '1'} = {ratio:.4g} <= {args.rtol}")
 
@@ -347,6 +351,7 @@ def main():
     parser.add_argument("--reference-max", action="store_true")
     parser.add_argument("--use-max", action="store_true")
     parser.add_argument("--abs", action="store_true")
+    parser.add_argument("--at-least", type=float)
     parser.add_argument("dirs", nargs="*")
     args = parser.parse_intermixed_args(rest)
     command = commands[0] if commands else []
