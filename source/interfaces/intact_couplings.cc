@@ -19,14 +19,35 @@ namespace fracas::interfaces
 
   namespace
   {
+    /// k L = factor * E / h * L of every interface of the batch.
+    std::vector<double>
+    spring_constants(const Setup &setup, const double factor)
+    {
+      const double        youngs = setup.material.youngs_modulus();
+      std::vector<double> k_length;
+      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+        k_length.push_back(factor * youngs / setup.data->interfaces.size[i] *
+                           setup.data->interfaces.length[i]);
+      return k_length;
+    }
+
     /**
      * A linear law written as a per-interface kernel, Derived::kernel(): the
-     * batch loop and the probed stiffness bound come from it.
+     * batch loop and the probed stiffness bound come from it. Its springs
+     * k L = spring_factor * E / h * L are set up here.
      */
     template <typename Derived>
     class KernelLaw : public InterfaceLaw
     {
     public:
+      void
+      initialize(const Setup &s) override
+      {
+        InterfaceLaw::initialize(s);
+        quadrature = core::EdgeQuadrature(s.points_per_edge);
+        k_length   = spring_constants(s, spring_factor);
+      }
+
       void
       add_forces(const double *u, double *force, double) override
       {
@@ -42,6 +63,11 @@ namespace fracas::interfaces
           *setup.data, setup.batch, mass, row_sums, derived().kernel());
       }
 
+    protected:
+      double               spring_factor = 1; ///< k h / E [-]
+      core::EdgeQuadrature quadrature;
+      std::vector<double>  k_length; ///< k L per interface of the batch [Pa]
+
     private:
       const Derived &
       derived() const
@@ -50,17 +76,6 @@ namespace fracas::interfaces
       }
     };
 
-    /// k L = factor * E / h * L of every interface of the batch.
-    std::vector<double>
-    spring_constants(const Setup &setup, const double factor)
-    {
-      const double        youngs = setup.material.youngs_modulus();
-      std::vector<double> k_length;
-      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
-        k_length.push_back(factor * youngs / setup.data->interfaces.size[i] *
-                           setup.data->interfaces.length[i]);
-      return k_length;
-    }
   } // namespace
 
 
@@ -106,15 +121,7 @@ namespace fracas::interfaces
     void
     parse_parameters(ParameterHandler &prm) override
     {
-      factor = prm.get_double("Penalty factor");
-    }
-
-    void
-    initialize(const Setup &s) override
-    {
-      InterfaceLaw::initialize(s);
-      quadrature = core::EdgeQuadrature(s.points_per_edge);
-      k_length   = spring_constants(s, factor);
+      spring_factor = prm.get_double("Penalty factor");
     }
 
     double
@@ -149,11 +156,6 @@ namespace fracas::interfaces
                       u + 6 * std::size_t(in.cell_plus[i]),
                       t);
     }
-
-  private:
-    double               factor = 100;
-    core::EdgeQuadrature quadrature;
-    std::vector<double>  k_length;
   };
 
 
@@ -223,17 +225,15 @@ namespace fracas::interfaces
     void
     parse_parameters(ParameterHandler &prm) override
     {
-      beta = prm.get_double("Penalty parameter");
+      spring_factor = prm.get_double("Penalty parameter");
     }
 
     void
     initialize(const Setup &s) override
     {
-      InterfaceLaw::initialize(s);
-      quadrature = core::EdgeQuadrature(s.points_per_edge);
-      k_length   = spring_constants(s, beta);
-      lambda     = s.material.lambda();
-      mu         = s.material.mu();
+      KernelLaw<InteriorPenalty>::initialize(s);
+      lambda = s.material.lambda();
+      mu     = s.material.mu();
     }
 
     double
@@ -330,10 +330,7 @@ namespace fracas::interfaces
     }
 
   private:
-    double               beta   = 4;
-    double               lambda = 0, mu = 0;
-    core::EdgeQuadrature quadrature;
-    std::vector<double>  k_length;
+    double lambda = 0, mu = 0;
   };
 
 
