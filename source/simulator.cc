@@ -283,7 +283,8 @@ namespace fracas
     pcout << std::setprecision(5) << "t = " << std::setw(10) << current_time
           << " s, step " << std::setw(7) << current_step << std::setprecision(3)
           << " (wall " << wall << " s, ETA " << std::max(remaining, 0.0) << " s)"
-          << std::setprecision(5) << (line.empty() ? "" : ": ") << line << "\n";
+          << std::setprecision(5) << (line.empty() ? "" : ": ") << line
+          << std::endl; // flushed: a log under nohup shows a live run
   }
 
   void

@@ -18,6 +18,19 @@ function(fracas_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPI_ENV}" TIMEOUT 600)
 endfunction()
 
+# A run that later tests read: its output directory is removed first, so a
+# failed run leaves no stale files, and the tests that read it require its
+# fixture (ctest does not run them when the run failed).
+function(fracas_run name output)
+  fracas_test(${name} ${CHECK} run --clean ${output} -- ${ARGN})
+  set_tests_properties(${name} PROPERTIES FIXTURES_SETUP ${name})
+endfunction()
+# A test that reads the output of the runs named after it (their fixtures).
+function(fracas_check name runs)
+  fracas_test(${name} ${ARGN})
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED "${runs}")
+endfunction()
+
 # --- parameters -------------------------------------------------------------
 # The defaults print, and the printed file reads back as valid.
 fracas_test(parameters/print-defaults
@@ -28,34 +41,45 @@ fracas_test(parameters/print-defaults
 function(bad_input name pattern)
   fracas_test(parameters/${name} ${CHECK} expect-error --pattern ${pattern} -- ${FRACAS} ${ARGN})
 endfunction()
-bad_input(unknown-key "Fault lenght" --validate ${PRM_DIR}/unknown_key.prm)
-bad_input(malformed-value "four km.*Fault length" --validate ${PRM_DIR}/malformed_value.prm)
-bad_input(out-of-range "CFL number" --validate ${PRM_DIR}/out_of_range.prm)
-bad_input(unknown-subsection "Meshing" --validate ${PRM_DIR}/unknown_subsection.prm)
-bad_input(missing-end "subsection" --validate ${PRM_DIR}/missing_end.prm)
-bad_input(missing-file "Cannot open" --validate ${PRM_DIR}/no_such_file.prm)
-bad_input(set-unknown-key "End tme" --validate ${SMALL} --set "Time/End tme=1")
-bad_input(set-out-of-range "Points per edge" --validate ${SMALL} --set "Interfaces/Points per edge=3")
-bad_input(set-bad-selection "Source.*sphere" --validate ${SMALL} --set "Mesh/Source=sphere")
-bad_input(set-malformed "--set expects" --validate ${SMALL} --set "Time/End time")
-bad_input(unknown-postprocessor "List of postprocessors"
+# Each pattern names the reason of the rejection, not only the echo of the input.
+bad_input(unknown-key "No entry with name <Fault lenght> was declared" --validate ${PRM_DIR}/unknown_key.prm)
+bad_input(malformed-value "four km for the entry named Fault length does not match the given pattern: .Double"
+  --validate ${PRM_DIR}/malformed_value.prm)
+bad_input(out-of-range "1.5 for the entry named CFL number does not match the given pattern: .Double 1e-06...1 "
+  --validate ${PRM_DIR}/out_of_range.prm)
+bad_input(unknown-subsection "no such subsection to be entered: Meshing" --validate ${PRM_DIR}/unknown_subsection.prm)
+bad_input(missing-end "unequal numbers of 'subsection' and 'end'" --validate ${PRM_DIR}/missing_end.prm)
+bad_input(missing-file "Cannot open the parameter file" --validate ${PRM_DIR}/no_such_file.prm)
+bad_input(set-unknown-key "=1: .*ask for entry <End tme> you have not yet declared" --validate ${SMALL}
+  --set "Time/End tme=1")
+bad_input(set-out-of-range "=3: The string <3> does not match the given pattern <.Integer range 1...2"
+  --validate ${SMALL} --set "Interfaces/Points per edge=3")
+bad_input(set-bad-selection "=sphere: The string <sphere> does not match the given pattern <.Selection rectangle.file"
+  --validate ${SMALL} --set "Mesh/Source=sphere")
+bad_input(set-malformed "--set expects \"Section/Sub/key=value\", got" --validate ${SMALL} --set "Time/End time")
+bad_input(unknown-postprocessor "=visualisation: The string <visualisation> does not match the given pattern <.MultipleSelection"
   --validate ${SMALL} --set "Postprocessors/List of postprocessors=visualisation")
-bad_input(negative-density "Density" --validate ${SMALL} --set "Material/Density=-2700")
-bad_input(fault-too-long "Fault length" --validate ${SMALL} --set "Mesh/Rectangle/Fault length=9000")
-bad_input(far-size-below-fault-size "Far element size"
+bad_input(negative-density "=-2700: The string <-2700> does not match the given pattern <.Double 0.001"
+  --validate ${SMALL} --set "Material/Density=-2700")
+bad_input(fault-too-long "Fault length = 9000 m: the fault must end inside the domain"
+  --validate ${SMALL} --set "Mesh/Rectangle/Fault length=9000")
+bad_input(far-size-below-fault-size "Far element size = 50 m: must be at least the Fault element size"
   --validate ${SMALL} --set "Mesh/Rectangle/Far element size=50")
-bad_input(s0-half-given "S0 half-length" --validate ${SMALL} --set "Mesh/Rectangle/S0 half-length=0")
-bad_input(wave-speeds "P-wave speed" --validate ${SMALL} --set "Material/P-wave speed=3000")
-bad_input(bad-function "Initial conditions/Velocity/Function expression"
+bad_input(s0-half-given "S0 half-width: both > 0, or both 0"
+  --validate ${SMALL} --set "Mesh/Rectangle/S0 half-length=0")
+bad_input(wave-speeds "P-wave speed = 3000 m/s: must exceed sqrt.4/3. . S-wave speed"
+  --validate ${SMALL} --set "Material/P-wave speed=3000")
+bad_input(bad-function "Initial conditions/Velocity/Function expression = <.*> does not parse: .*Missing parenthesis"
   --validate ${SMALL} --set "Initial conditions/Velocity/Function expression=exp(-x^2$<SEMICOLON> 0")
-bad_input(mesh-file-missing "File name" ${SMALL} --set Mesh/Source=file
+bad_input(mesh-file-missing "Mesh/File name: cannot open <no_such_mesh.msh>" ${SMALL} --set Mesh/Source=file
   --set "Mesh/File name=no_such_mesh.msh" --output output-bad-mesh)
-bad_input(dt-above-bound "Time step.*stable bound" ${SMALL} --set "Time/Time step=0.01"
+bad_input(dt-above-bound "Time/Time step = 0.01 s is above the stable bound" ${SMALL} --set "Time/Time step=0.01"
   --output output-bad-dt)
-bad_input(unknown-option "Unknown option" ${SMALL} --frobnicate)
-bad_input(fault-one-point "Points per edge = 1" --validate ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm
-  --set "Interfaces/Points per edge=1")
-bad_input(fault-bad-friction "Static friction" --validate ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm
+bad_input(unknown-option "Unknown option.*frobnicate" ${SMALL} --frobnicate)
+bad_input(fault-one-point "Points per edge = 1 with Interfaces/Fault law = slip weakening: the fault needs 2"
+  --validate ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm --set "Interfaces/Points per edge=1")
+bad_input(fault-bad-friction "Static friction = <.*> does not parse: .*Missing parenthesis"
+  --validate ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm
   --set "Interfaces/slip weakening/Static friction=if(abs(x) < 1, 0.6")
 
 # --- mesh ----------------------------------------------------------------------
@@ -78,13 +102,12 @@ fracas_test(mesh/read-msh-file ${CMAKE_COMMAND} -DGMSH=${GMSH_EXECUTABLE}
 fracas_test(mpi/partition-2-ranks ${CHECK} partition --area 32e6 --
   ${MPI2} ${FRACAS} ${SMALL} --set "Time/End time=0" --output output-partition)
 set_tests_properties(mpi/partition-2-ranks PROPERTIES PROCESSORS 2)
-fracas_test(mpi/run-1-rank ${FRACAS} ${SMALL} --output output-ranks-1)
-fracas_test(mpi/run-2-ranks ${MPI2} ${FRACAS} ${SMALL} --output output-ranks-2)
+fracas_run(mpi/run-1-rank output-ranks-1 ${FRACAS} ${SMALL} --output output-ranks-1)
+fracas_run(mpi/run-2-ranks output-ranks-2 ${MPI2} ${FRACAS} ${SMALL} --output output-ranks-2)
 set_tests_properties(mpi/run-2-ranks PROPERTIES PROCESSORS 2)
-fracas_test(mpi/same-result-1-and-2-ranks ${CHECK} same-statistics
+fracas_check(mpi/same-result-1-and-2-ranks "mpi/run-1-rank;mpi/run-2-ranks" ${CHECK} same-statistics
   --columns kinetic_energy,strain_energy,interface_energy,max_speed --rtol 1e-10
   output-ranks-1 output-ranks-2)
-set_tests_properties(mpi/same-result-1-and-2-ranks PROPERTIES DEPENDS "mpi/run-1-rank;mpi/run-2-ranks")
 
 # --- output --------------------------------------------------------------------
 fracas_test(output/vtu-pvtu-pvd-1-rank ${CHECK} output --dir output-vtu-1 --cells 1444 --steps 6 --ranks 1 --
@@ -176,13 +199,14 @@ foreach(coupling penalty "interior penalty")
   set(args ${SMALL} --set "Interfaces/Coupling=${coupling}" --set "Boundary conditions/Right=absorbing"
     --set "Postprocessors/List of postprocessors=stations"
     --set "Postprocessors/stations/Points=300, 200$<SEMICOLON> -1500, -700$<SEMICOLON> 2500, 1500$<SEMICOLON> 0, 0")
-  fracas_test(mpi/stations-1-rank-${tag} ${FRACAS} ${args} --output output-stations-1-${tag})
-  fracas_test(mpi/stations-2-ranks-${tag} ${MPI2} ${FRACAS} ${args} --output output-stations-2-${tag})
+  fracas_run(mpi/stations-1-rank-${tag} output-stations-1-${tag} ${FRACAS} ${args}
+    --output output-stations-1-${tag})
+  fracas_run(mpi/stations-2-ranks-${tag} output-stations-2-${tag} ${MPI2} ${FRACAS} ${args}
+    --output output-stations-2-${tag})
   set_tests_properties(mpi/stations-2-ranks-${tag} PROPERTIES PROCESSORS 2)
-  fracas_test(mpi/same-stations-${tag} ${CHECK} same-csv --rtol 1e-10
+  fracas_check(mpi/same-stations-${tag} "mpi/stations-1-rank-${tag};mpi/stations-2-ranks-${tag}"
+    ${CHECK} same-csv --rtol 1e-10
     output-stations-1-${tag}/stations/stations.csv output-stations-2-${tag}/stations/stations.csv)
-  set_tests_properties(mpi/same-stations-${tag} PROPERTIES
-    DEPENDS "mpi/stations-1-rank-${tag};mpi/stations-2-ranks-${tag}")
 endforeach()
 
 # Energy balance with damping, absorbing sides and a point force: the
@@ -212,18 +236,59 @@ target_compile_options(laws_test PRIVATE -O1 ${FRACAS_EXTRA_FLAGS})
 gtest_discover_tests(laws_test TEST_PREFIX "laws/")
 
 # --- main fault: TPV3-2D against SEM2DPACK ------------------------------------------
+# The reference is tests/data/tpv3-2d (copied into the repository, see its README).
+set(TPV3_REFERENCE ${CMAKE_CURRENT_SOURCE_DIR}/data/tpv3-2d)
+set(TPV3_PRM ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm)
+set(COMPARE ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tpv3_compare.py)
 # h = 100 m on the fault, SIPG bulk, penalty fault (elastic loading 100 E/h),
-# 2 ranks, ~25 s. Tolerances set from the convergence study of issue 4
-# (h = 200 / 100 / 50 m: see the closing note and benchmarks/accuracy-vs-cost):
-# the h = 100 m figures were 0.71 % (rupture time RMS, of the mean 2.51 s),
-# 6.0 % (slip-rate RMS at 3-12 km, of the peak), 2.8 % (slip RMS, of the final
-# slip), 0.013 s (symmetry RMS); the limits are about 20 % above.
-set(TPV3_REFERENCE ${CMAKE_SOURCE_DIR}/../shared/reference/tpv3-2d)
-fracas_test(fault/tpv3-2d-run ${MPI2} ${FRACAS} ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm --output output-tpv3-2d)
+# 2 ranks, ~25 s. Measured (issue 7): rupture-time RMS interpolated 0.71 / 0.77 %
+# (x > 0 / x < 0), t_slip_rate 0.69 / 0.75 %, at the own points 0.92 / 1.00 %,
+# zigzag 38 / 41 ms, symmetry 0.0129 s; stations 3-12 km: slip-rate RMS <= 5.74 %,
+# slip RMS <= 2.70 %, peak slip rate -6.6 / -0.8 / -1.2 / -2.5 %. The limits are
+# about 20 % above (the peak slip rate: 8 %, so that 20 % too low fails).
+set(TPV3_LIMITS --max-rupture-rms 0.93 --max-rate-time-rms 0.9 --max-points-rms 1.2 --max-zigzag 0.05
+  --max-symmetry-rms 0.016 --max-rate-rms 6.9 --max-slip-rms 3.3 --max-peak-rate-error 8)
+fracas_run(fault/tpv3-2d-run output-tpv3-2d ${MPI2} ${FRACAS} ${TPV3_PRM} --output output-tpv3-2d)
 set_tests_properties(fault/tpv3-2d-run PROPERTIES PROCESSORS 2)
-fracas_test(fault/tpv3-2d ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tpv3_compare.py output-tpv3-2d
-  ${TPV3_REFERENCE} --max-rupture-rms 0.85 --max-rate-rms 7.5 --max-slip-rms 3.5 --max-symmetry-rms 0.016)
-set_tests_properties(fault/tpv3-2d PROPERTIES DEPENDS fault/tpv3-2d-run)
+fracas_check(fault/tpv3-2d fault/tpv3-2d-run ${COMPARE} output-tpv3-2d ${TPV3_REFERENCE} ${TPV3_LIMITS})
+
+# The comparison fails on a defect: each perturbed copy of the run must make
+# it fail with exit code 1 and the named FAIL line (not a crash).
+set(PERTURB ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/perturb_output.py output-tpv3-2d)
+function(tpv3_must_fail name reason)
+  fracas_check(fault/tpv3-2d-fails-${name} fault/tpv3-2d-run ${CHECK} expect-failure --pattern ${reason}
+    -- ${ARGN})
+endfunction()
+tpv3_must_fail(on-arrest-at-13km "t_peak_strength on x>0, reference nodes.*without a value"
+  ${PERTURB} perturbed-arrest arrest 13000 --next ${COMPARE} perturbed-arrest ${TPV3_REFERENCE} ${TPV3_LIMITS})
+tpv3_must_fail(on-slip-rate-0.8 "peak slip-rate error"
+  ${PERTURB} perturbed-rate scale-slip-rate 0.8 --next ${COMPARE} perturbed-rate ${TPV3_REFERENCE} ${TPV3_LIMITS})
+tpv3_must_fail(on-missing-station "station 9 km: 0 rows"
+  ${PERTURB} perturbed-station drop-receiver 9000 --next ${COMPARE} perturbed-station ${TPV3_REFERENCE} ${TPV3_LIMITS})
+tpv3_must_fail(on-missing-reference-station "missing file .*station_x09km.csv"
+  ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/perturb_output.py ${TPV3_REFERENCE} perturbed-reference
+  drop-file station_x09km.csv --next ${COMPARE} output-tpv3-2d perturbed-reference ${TPV3_LIMITS})
+
+# TPV3 at 200 m (the verification scene's resolution, no damping), 12 s, on 1
+# and 2 ranks: the same rupture times to 1e-9 s; the energy balance closes
+# (residual measured 6.4e-6); the frictional work at every point that slid
+# beyond D_c equals the slip-weakening integral (measured worst 1.5e-3).
+set(TPV3_200 ${TPV3_PRM} --set "Mesh/Rectangle/Fault element size=200"
+  --set "Postprocessors/List of postprocessors=fault, energy")
+fracas_run(fault/tpv3-200m-1-rank output-tpv3-200m-1 ${FRACAS} ${TPV3_200} --output output-tpv3-200m-1)
+fracas_run(fault/tpv3-200m-2-ranks output-tpv3-200m-2 ${MPI2} ${FRACAS} ${TPV3_200} --output output-tpv3-200m-2)
+set_tests_properties(fault/tpv3-200m-2-ranks PROPERTIES PROCESSORS 2)
+fracas_check(fault/tpv3-200m-same-rupture-times-1-and-2-ranks "fault/tpv3-200m-1-rank;fault/tpv3-200m-2-ranks"
+  ${CHECK} same-csv --atol 1e-9
+  output-tpv3-200m-1/fault/rupture_time.csv output-tpv3-200m-2/fault/rupture_time.csv)
+fracas_check(fault/energy-balance-with-rupture fault/tpv3-200m-1-rank ${CHECK} column-bound
+  --columns energy_balance_residual --abs --use-max --rtol 1e-4 output-tpv3-200m-1)
+fracas_check(fault/frictional-work fault/tpv3-200m-2-ranks ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/frictional_work_check.py output-tpv3-200m-2 --static 0.677 --dynamic 0.525
+  --critical-slip 0.4 --normal-stress=-120e6 --rtol 0.01 --min-points 250)
+# The check itself: it passes a correct law and fails a sign error, an energy source, half the work.
+fracas_test(unit/frictional-work-check ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit/frictional_work_check_test.py -v)
 
 # Lengths in units of R_0 of the depth model (2 km, S = 1: R_0 = 1194 m), and
 # the depth model's figures (sigma0, D_c, R_0, L_c, C_II^p).
@@ -231,25 +296,27 @@ fracas_test(fault/depth-model-r0-units ${CHECK} figures --expected ${CMAKE_CURRE
   --select "^(Mesh:|Mesh check: fault|Interfaces|Initial stress|Depth model)" --rtol 1e-6 --atol 1e-9
   -- ${FRACAS} ${CMAKE_CURRENT_SOURCE_DIR}/depth-r0.prm --output output-depth-r0)
 
-# The energy balance closes with a dynamic rupture: the work of the fault's
-# tractions on the cells is accounted (TPV3 at 200 m, 6 s: residual ~6e-6).
-fracas_test(fault/energy-balance-with-rupture ${CMAKE_COMMAND} -DFRACAS=${FRACAS}
-  -DCHECK=${Python3_EXECUTABLE}$<SEMICOLON>${CMAKE_CURRENT_SOURCE_DIR}/check.py
-  -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm -DOUT=output-tpv3-energy "-DCOUPLING=interior penalty"
-  "-DEXTRA=--set$<SEMICOLON>Mesh/Rectangle/Fault element size=200$<SEMICOLON>--set$<SEMICOLON>Time/End time=6$<SEMICOLON>--set$<SEMICOLON>Postprocessors/List of postprocessors=fault, energy"
-  "-DCHECK_ARGS=column-bound$<SEMICOLON>--columns$<SEMICOLON>energy_balance_residual$<SEMICOLON>--abs$<SEMICOLON>--use-max$<SEMICOLON>--rtol$<SEMICOLON>1e-4"
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
-
 # The paper's nucleation at 2 km, S = 0.7 (h = 0.2 R_0, 5 s): the weak patch
 # and the smooth weak patch (L = 3000 m > the Griffith length 2486 m) both
-# nucleate and the rupture runs away (measured fronts at 5 s: 6.0 and 7.7 km).
+# nucleate and the rupture runs away. Both fronts are bracketed at 4 and 5 s
+# within 10 % of the positions measured in issue 7 (weak patch 2916 / 6019 m,
+# smooth 4109 / 7691 m; the fronts move in steps of one element, 239 m), and
+# their mean speed over [3, 4] s, while the crack is still a few L_c long, is
+# below c_s = 3333 m/s (measured 1194 / 2011 m/s).
+set(NUCLEATION_FRONTS_weak-patch "4:2916,5:6019")
+set(NUCLEATION_FRONTS_smooth-weak-patch "4:4109,5:7691")
 foreach(model "weak patch" "smooth weak patch")
   string(REPLACE " " "-" tag ${model})
   fracas_test(fault/nucleation-${tag} ${CMAKE_COMMAND} -DFRACAS=${FRACAS}
     -DCHECK=${Python3_EXECUTABLE}$<SEMICOLON>${CMAKE_CURRENT_SOURCE_DIR}/check.py
     -DPRM=${CMAKE_SOURCE_DIR}/prm/depth-2km-S0.7-no-damage.prm -DOUT=output-nucleation-${tag}
     "-DCOUPLING=interior penalty"
-    "-DEXTRA=--set$<SEMICOLON>Mesh/Rectangle/Fault element size=0.2$<SEMICOLON>--set$<SEMICOLON>Time/End time=5$<SEMICOLON>--set$<SEMICOLON>Interfaces/slip weakening/Nucleation/Model=${model}$<SEMICOLON>--set$<SEMICOLON>Interfaces/slip weakening/Nucleation/${model}/Length=3000"
-    "-DCHECK_ARGS=column-bound$<SEMICOLON>--columns$<SEMICOLON>rupture_front_right$<SEMICOLON>--at-least$<SEMICOLON>5000"
+    "-DEXTRA=--set$<SEMICOLON>Mesh/Rectangle/Fault element size=0.2$<SEMICOLON>--set$<SEMICOLON>Time/End time=5$<SEMICOLON>--set$<SEMICOLON>Output/Interval=0.5$<SEMICOLON>--set$<SEMICOLON>Interfaces/slip weakening/Nucleation/Model=${model}$<SEMICOLON>--set$<SEMICOLON>Interfaces/slip weakening/Nucleation/${model}/Length=3000"
+    "-DCHECK_ARGS=front$<SEMICOLON>--at$<SEMICOLON>${NUCLEATION_FRONTS_${tag}}$<SEMICOLON>--rtol$<SEMICOLON>0.1$<SEMICOLON>--below-speed$<SEMICOLON>3333$<SEMICOLON>--over$<SEMICOLON>3:4"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
 endforeach()
+
+# Progress lines are flushed as they are written: the first reaches a pipe
+# (block-buffered, as a log file under nohup is) while the run still goes.
+fracas_test(output/progress-lines-flushed ${CHECK} live-progress --timeout 60 --
+  ${FRACAS} ${SMALL} --set "Time/End time=1000" --set "Output/Interval=0.5" --output output-progress)

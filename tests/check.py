@@ -14,6 +14,19 @@ Subcommands (the command to test follows `--`):
   topology-differs -- CMD1 --next CMD2         two meshes differ in topology
   same-statistics --columns C1,C2 --rtol R DIR1 DIR2
                                            statistics.csv of two runs agree
+  same-csv [--rtol R | --atol A] FILE1 FILE2  two CSV files agree (NaN = NaN)
+  run --clean DIR -- CMD...                removes DIR, then runs CMD (a run
+                                           that later tests read: no stale files)
+  expect-failure --pattern REGEX -- SETUP... --next CMD...
+                                           the set-up commands succeed, CMD then
+                                           fails with exit code 1, no traceback,
+                                           and a FAIL line matching REGEX
+  front --at T:X,... --rtol R [--below-speed C --over T0:T1] DIR
+                                           the right and left rupture fronts at
+                                           times T within R of X, and their mean
+                                           speed over [T0, T1] below C
+  live-progress --timeout S -- CMD...      CMD's first progress line arrives
+                                           through a pipe while CMD still runs
 """
 import argparse
 import base64
@@ -232,20 +245,103 @@ def convergence(args, command):
 
 
 def same_csv(args):
-    """Two CSV files of the same shape agree to rtol (relative to each column's largest value)."""
+    """Two CSV files of the same shape agree: to rtol of each column's largest
+    value, or to atol absolutely; a NaN must face a NaN."""
     tables = []
     for name in args.dirs:
         with open(name) as f:
             tables.append([r for r in csv.reader(f)])
     check(len(tables[0]) == len(tables[1]) and len(tables[0]) > 2, f"same number of rows ({len(tables[0])})")
     header, a, b = tables[0][0], tables[0][1:], tables[1][1:]
-    worst = 0.0
+    check(header == tables[1][0], f"same columns {header}")
+    worst = worst_abs = 0.0
+    nan_mismatch = compared = 0
     for column in range(len(header)):
         x = [float(r[column]) for r in a]
         y = [float(r[column]) for r in b]
-        scale = max(max(abs(v) for v in x), 1e-300)
-        worst = max(worst, max(abs(p - q) for p, q in zip(x, y)) / scale)
-    check(worst <= args.rtol, f"all columns agree to {args.rtol} of their largest value (worst {worst:.3g})")
+        finite = [(p, q) for p, q in zip(x, y) if not (math.isnan(p) or math.isnan(q))]
+        nan_mismatch += sum(1 for p, q in zip(x, y) if math.isnan(p) != math.isnan(q))
+        compared += len(finite)
+        if not finite:
+            continue
+        scale = max(max(abs(p) for p, _ in finite), 1e-300)
+        difference = max(abs(p - q) for p, q in finite)
+        worst, worst_abs = max(worst, difference / scale), max(worst_abs, difference)
+    check(nan_mismatch == 0, f"NaN in the same places ({nan_mismatch} differ)")
+    print(f"{compared} values compared")
+    if args.atol > 0:
+        check(worst_abs <= args.atol, f"all values agree to {args.atol:g} (worst {worst_abs:.3g})")
+    else:
+        check(worst <= args.rtol, f"all columns agree to {args.rtol} of their largest value (worst {worst:.3g})")
+
+
+def run_clean(args, command):
+    """Removes the output directory, then runs the command (its output shown)."""
+    import shutil
+    shutil.rmtree(args.clean, ignore_errors=True)
+    result = subprocess.run(command)
+    check(result.returncode == 0, f"{' '.join(command[:1])} exited with {result.returncode}")
+    check(os.path.isdir(args.clean), f"the run wrote {args.clean}")
+
+
+def expect_failure(args, commands):
+    """The set-up commands succeed; the last fails for the named reason."""
+    for command in commands[:-1]:
+        run(command)
+    result = run(commands[-1], expect_success=False)
+    print(result.stdout)
+    print(result.stderr, file=sys.stderr)
+    check(result.returncode == 1, f"the check exits with 1 (got {result.returncode})")
+    check("Traceback" not in result.stderr, "it fails by a check, not by a crash")
+    check(re.search("^FAIL: .*" + args.pattern, result.stdout, re.M) is not None,
+          f"a FAIL line names <{args.pattern}>")
+
+
+def front(args):
+    """Rupture fronts of statistics.csv at given times, and their mean speed."""
+    with open(os.path.join(args.dirs[0], "statistics.csv")) as f:
+        rows = list(csv.DictReader(f))
+    at = {float(r["time"]): (-float(r["rupture_front_left"]), float(r["rupture_front_right"])) for r in rows}
+
+    def fronts(t):
+        nearest = min(at, key=lambda u: abs(u - t))
+        check(abs(nearest - t) <= 0.02, f"a statistics row at t = {t} s (nearest {nearest:.5f} s)")
+        return at[nearest] if abs(nearest - t) <= 0.02 else (math.nan, math.nan)
+
+    for item in args.at.split(","):
+        t, x = (float(v) for v in item.split(":"))
+        for side, value in zip(("left", "right"), fronts(t)):
+            check(abs(value - x) <= args.rtol * x,
+                  f"{side} front at {t:g} s: {value:.0f} m within {100 * args.rtol:g} % of {x:.0f} m")
+    if args.below_speed:
+        t0, t1 = (float(v) for v in args.over.split(":"))
+        for k, side in enumerate(("left", "right")):
+            speed = (fronts(t1)[k] - fronts(t0)[k]) / (t1 - t0)
+            check(speed < args.below_speed,
+                  f"{side} front's mean speed over [{t0:g}, {t1:g}] s {speed:.0f} m/s < {args.below_speed:g} m/s")
+
+
+def live_progress(args, command):
+    """The first progress line reaches a pipe while the run is alive (flushed)."""
+    import select
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    deadline = args.timeout
+    import time
+    start = time.monotonic()
+    line = ""
+    try:
+        while time.monotonic() - start < deadline:
+            ready, _, _ = select.select([process.stdout], [], [], 0.5)
+            if ready:
+                line = process.stdout.readline()
+                if line.startswith("t = ") or not line:
+                    break
+        alive = process.poll() is None
+    finally:
+        process.kill()
+        process.wait()
+    check(line.startswith("t = "), f"a progress line arrived within {deadline:g} s: <{line.strip()}>")
+    check(alive, "while the run was still going")
 
 
 def energy_drift(args):
@@ -352,6 +448,11 @@ def main():
     parser.add_argument("--use-max", action="store_true")
     parser.add_argument("--abs", action="store_true")
     parser.add_argument("--at-least", type=float)
+    parser.add_argument("--clean")
+    parser.add_argument("--at")
+    parser.add_argument("--below-speed", type=float)
+    parser.add_argument("--over")
+    parser.add_argument("--timeout", type=float, default=60)
     parser.add_argument("dirs", nargs="*")
     args = parser.parse_intermixed_args(rest)
     command = commands[0] if commands else []
@@ -365,6 +466,10 @@ def main():
         "topology-same": lambda: topology_same(args, commands),
         "same-statistics": lambda: same_statistics(args),
         "same-csv": lambda: same_csv(args),
+        "run": lambda: run_clean(args, command),
+        "expect-failure": lambda: expect_failure(args, commands),
+        "front": lambda: front(args),
+        "live-progress": lambda: live_progress(args, command),
         "convergence": lambda: convergence(args, command),
         "energy-drift": lambda: energy_drift(args),
         "column-bound": lambda: column_bound(args),

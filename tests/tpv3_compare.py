@@ -1,9 +1,24 @@
 #!/usr/bin/env python3
 """Compares a fracas TPV3-2D run with the SEM2DPACK reference (standard library only).
 
-tpv3_compare.py OUTPUT_DIR REFERENCE_DIR [--max-rupture-rms PERCENT] [--max-rate-rms PERCENT]
-                [--max-slip-rms PERCENT] [--max-symmetry-rms SECONDS]
-Prints the figures; exits 1 if one exceeds its tolerance.
+tpv3_compare.py OUTPUT_DIR REFERENCE_DIR [limits...]
+
+What is compared, and counted (each side of the hypocentre, 0-15 km):
+- rupture times t_peak_strength (against the reference's t_tau) and
+  t_slip_rate (against t_r), interpolated linearly onto the reference nodes
+  (RMS in % of the reference's mean t_tau);
+- the same at the run's own fault points, with no interpolation of the run
+  (the dense reference is interpolated there instead), and the zigzag: the
+  RMS of the change of the misfit from one own point to the next, which a
+  point-to-point alternation shows and an interpolation would smooth away;
+- symmetry: RMS of t(x) - t(-x) at the own points of x > 0;
+- fault stations (receivers.csv) at --stations km: slip-rate RMS (% of the
+  reference's peak), slip RMS (% of its final slip), peak slip-rate error (%).
+
+Fails (exit 1) when a needed file or column is missing, when more than
+--max-missing of the compared points have no value (an arrested or missing
+rupture), when a station is missing, short or holds a NaN, or when a figure
+exceeds its limit. Prints `figure: name: value unit' lines and ok/FAIL lines.
 """
 import argparse
 import bisect
@@ -13,24 +28,35 @@ import os
 import sys
 
 
-def read_csv(path):
+class CompareError(Exception):
+    """Input that cannot be compared: a missing file or column."""
+
+
+def read_csv(path, needed):
+    if not os.path.isfile(path):
+        raise CompareError(f"missing file {path}")
     with open(path) as f:
-        lines = [l for l in f if not l.startswith("#")]
+        lines = [line for line in f if not line.startswith("#") and line.strip()]
+    if not lines:
+        raise CompareError(f"empty file {path}")
     reader = csv.reader(lines)
-    header = next(reader)
+    header = [h.strip() for h in next(reader)]
+    absent = [c for c in needed if c not in header]
+    if absent:
+        raise CompareError(f"{path} lacks the column(s) {', '.join(absent)} (has {', '.join(header)})")
     columns = {h: [] for h in header}
     for row in reader:
         for h, v in zip(header, row):
-            columns[h].append(float(v) if v.lower() != "nan" else math.nan)
+            columns[h].append(float(v) if v.strip().lower() != "nan" else math.nan)
     return columns
 
 
 def interpolate(xs, ys, x):
-    """Linear interpolation in sorted xs; NaN outside or next to NaN."""
+    """Linear interpolation in sorted xs; NaN outside or next to a NaN."""
     i = bisect.bisect_left(xs, x)
-    if i == 0:
-        return ys[0] if xs[0] == x else math.nan
-    if i >= len(xs):
+    if i < len(xs) and xs[i] == x:
+        return ys[i]
+    if i == 0 or i >= len(xs):
         return math.nan
     x0, x1, y0, y1 = xs[i - 1], xs[i], ys[i - 1], ys[i]
     if math.isnan(y0) or math.isnan(y1):
@@ -39,67 +65,158 @@ def interpolate(xs, ys, x):
 
 
 def rms(values):
-    values = [v for v in values if not math.isnan(v)]
     return math.sqrt(sum(v * v for v in values) / len(values)) if values else math.nan
 
 
-def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("output")
-    p.add_argument("reference")
-    p.add_argument("--max-rupture-rms", type=float, default=math.inf, help="% of the mean rupture time")
-    p.add_argument("--max-rate-rms", type=float, default=math.inf, help="% of the peak slip rate")
-    p.add_argument("--max-slip-rms", type=float, default=math.inf, help="% of the final slip")
-    p.add_argument("--max-symmetry-rms", type=float, default=math.inf, help="s")
-    a = p.parse_args()
+class Report:
+    def __init__(self):
+        self.failures = []
 
-    ours = read_csv(os.path.join(a.output, "fault", "rupture_time.csv"))
-    ref = read_csv(os.path.join(a.reference, "rupture_time.csv"))
-    pos = sorted((x, tp, tr) for x, tp, tr in zip(ours["x"], ours["t_peak_strength"], ours["t_slip_rate"]) if x >= 0)
-    neg = sorted((-x, tp) for x, tp in zip(ours["x"], ours["t_peak_strength"]) if x < 0)
-    xs = [r[0] for r in pos]
-    d_peak, d_rate, ref_peak = [], [], []
-    for x, t_rate, t_tau in zip(ref["x_m"], ref["t_r_s"], ref["t_tau_s"]):
-        if 0 <= x <= 15000:
-            d_peak.append(interpolate(xs, [r[1] for r in pos], x) - t_tau)
-            d_rate.append(interpolate(xs, [r[2] for r in pos], x) - t_rate)
-            ref_peak.append(t_tau)
-    mean_time = sum(ref_peak) / len(ref_peak)
-    rupture_rms = rms(d_peak)
-    rate_time_rms = rms(d_rate)
-    sym = rms([interpolate([n[0] for n in neg], [n[1] for n in neg], x) - tp for x, tp, _ in pos if x <= 15000])
-    print(f"mean reference rupture time (0-15 km): {mean_time:.4f} s")
-    print(f"figure: rupture_time_rms_peak_strength: {rupture_rms:.5f} s ({100 * rupture_rms / mean_time:.3f} %)")
-    print(f"figure: rupture_time_rms_slip_rate: {rate_time_rms:.5f} s ({100 * rate_time_rms / mean_time:.3f} %)")
-    print(f"figure: rupture_time_symmetry_rms: {sym:.5f} s")
+    def figure(self, name, value, unit, text=""):
+        print(f"figure: {name}: {value:.6g} {unit}{(' ' + text) if text else ''}")
 
-    receivers = read_csv(os.path.join(a.output, "fault", "receivers.csv"))
-    worst_rate = worst_slip = 0.0
-    for km in (3, 6, 9, 12):
-        rows = [(t, s, r) for t, x, s, r in zip(receivers["t"], receivers["x"], receivers["slip"], receivers["slip_rate"])
-                if abs(x - 1000 * km) < 1e-6]
-        st = read_csv(os.path.join(a.reference, f"station_x{km:02d}km.csv"))
+    def check(self, ok, message):
+        print(("ok:   " if ok else "FAIL: ") + message)
+        if not ok:
+            self.failures.append(message)
+
+    def limit(self, name, value, limit, unit):
+        self.check(math.isfinite(value) and value <= limit, f"{name} {value:.4g} <= {limit:g} {unit}")
+
+
+def misfits(points, reference_x, reference_t, sign):
+    """Own minus reference at positions sign * reference_x (run interpolated)."""
+    xs = [p[0] for p in points]
+    ts = [p[1] for p in points]
+    return [interpolate(xs, ts, sign * x) - t for x, t in zip(reference_x, reference_t)]
+
+
+def own_point_misfits(points, reference_x, reference_t, sign, x_max):
+    """At the run's own points on one side (reference interpolated), in order of |x|."""
+    rows = sorted((abs(x), t) for x, t in points if sign * x >= 0 and abs(x) <= x_max)
+    return [(x, t - interpolate(reference_x, reference_t, x)) for x, t in rows]
+
+
+def count_missing(report, label, values, max_missing):
+    missing = sum(1 for v in values if math.isnan(v))
+    report.check(len(values) > 0 and missing <= max_missing * len(values),
+                 f"{label}: {len(values) - missing} of {len(values)} points compared, {missing} without a value "
+                 f"(at most {100 * max_missing:g} % allowed)")
+    return [v for v in values if not math.isnan(v)]
+
+
+def compare_rupture_times(a, report, mean_time):
+    ours = read_csv(os.path.join(a.output, "fault", "rupture_time.csv"), ["x", "t_peak_strength", "t_slip_rate"])
+    ref = read_csv(os.path.join(a.reference, "rupture_time.csv"), ["x_m", "t_r_s", "t_tau_s"])
+    x_max = 1000 * a.x_max_km
+    nodes = [(x, tr, tt) for x, tr, tt in zip(ref["x_m"], ref["t_r_s"], ref["t_tau_s"]) if 0 <= x <= x_max]
+    rx = [n[0] for n in nodes]
+    worst = {"interpolated": 0.0, "rate": 0.0, "points": 0.0, "zigzag": 0.0}
+    for column, ref_column, key in (("t_peak_strength", 2, "interpolated"), ("t_slip_rate", 1, "rate")):
+        points = sorted(zip(ours["x"], ours[column]))
+        rt = [n[ref_column] for n in nodes]
+        for side, sign in (("x>0", 1), ("x<0", -1)):
+            d = count_missing(report, f"{column} on {side}, reference nodes 0-{a.x_max_km:g} km",
+                              misfits(points, rx, rt, sign), a.max_missing)
+            value = 100 * rms(d) / mean_time
+            report.figure(f"rupture_time_rms_{column}_{side}", value, "%",
+                          f"({rms(d):.5f} s over {len(d)} reference nodes, run interpolated)")
+            worst[key] = max(worst[key], value)
+            if column != "t_peak_strength":
+                continue
+            at_points = own_point_misfits(points, rx, rt, sign, x_max)
+            d_own = count_missing(report, f"{column} on {side}, own fault points",
+                                  [m for _, m in at_points], a.max_missing)
+            value = 100 * rms(d_own) / mean_time
+            report.figure(f"rupture_time_rms_own_points_{side}", value, "%",
+                          f"({rms(d_own):.5f} s at {len(d_own)} own points)")
+            worst["points"] = max(worst["points"], value)
+            steps = [m1 - m0 for (_, m0), (_, m1) in zip(at_points, at_points[1:])
+                     if not (math.isnan(m0) or math.isnan(m1))]
+            zigzag = rms(steps)
+            report.figure(f"rupture_time_zigzag_{side}", 1000 * zigzag, "ms",
+                          f"(RMS change of the misfit between neighbouring own points; "
+                          f"largest {1000 * max(abs(s) for s in steps) if steps else math.nan:.1f} ms)")
+            worst["zigzag"] = max(worst["zigzag"], zigzag)
+    # Symmetry at the own points of x > 0: t(x) - t(-x), the run interpolated at -x.
+    points = sorted(zip(ours["x"], ours["t_peak_strength"]))
+    xs, ts = [p[0] for p in points], [p[1] for p in points]
+    sym = count_missing(report, "symmetry t(x) - t(-x), own points 0-15 km",
+                        [t - interpolate(xs, ts, -x) for x, t in points if 0 < x <= x_max], a.max_missing)
+    symmetry = rms(sym)
+    report.figure("rupture_time_symmetry_rms", symmetry, "s")
+    report.limit("rupture-time RMS (t_peak_strength, interpolated, worse side)", worst["interpolated"],
+                 a.max_rupture_rms, "%")
+    report.limit("rupture-time RMS (t_slip_rate, interpolated, worse side)", worst["rate"], a.max_rate_time_rms, "%")
+    report.limit("rupture-time RMS at own points (worse side)", worst["points"], a.max_points_rms, "%")
+    report.limit("rupture-time zigzag (worse side)", worst["zigzag"], a.max_zigzag, "s")
+    report.limit("symmetry RMS", symmetry, a.max_symmetry_rms, "s")
+
+
+def compare_stations(a, report):
+    receivers = read_csv(os.path.join(a.output, "fault", "receivers.csv"), ["t", "x", "slip", "slip_rate"])
+    worst_rate = worst_slip = worst_peak = 0.0
+    for km in a.stations:
+        rows = [(t, s, r) for t, x, s, r in zip(receivers["t"], receivers["x"], receivers["slip"],
+                                                receivers["slip_rate"]) if abs(x - 1000 * km) < 1e-6]
+        st = read_csv(os.path.join(a.reference, f"station_x{round(km):02d}km.csv"), ["t_s", "slip_m", "slip_rate_m_s"])
         rt, rs, rr = st["t_s"], st["slip_m"], st["slip_rate_m_s"]
-        d_rate = [r - interpolate(rt, rr, t) for t, s, r in rows]
-        d_slip = [s - interpolate(rt, rs, t) for t, s, r in rows]
+        report.check(len(rows) > 0, f"station {km:g} km: {len(rows)} rows in receivers.csv")
+        if not rows:
+            continue
+        nans = sum(1 for row in rows if any(math.isnan(v) for v in row))
+        report.check(nans == 0, f"station {km:g} km: no NaN ({nans} rows with one)")
+        span = max(t for t, _, _ in rows) - min(t for t, _, _ in rows)
+        report.check(span >= 0.99 * (rt[-1] - rt[0]),
+                     f"station {km:g} km: covers {span:.3f} s of the reference's {rt[-1] - rt[0]:.3f} s")
+        compared = [(t, s, r) for t, s, r in rows if rt[0] <= t <= rt[-1]]
+        d_rate = [r - interpolate(rt, rr, t) for t, s, r in compared]
+        d_slip = [s - interpolate(rt, rs, t) for t, s, r in compared]
         peak_ref, peak_ours = max(rr), max(r for _, _, r in rows)
         rate_rms = 100 * rms(d_rate) / peak_ref
         slip_rms = 100 * rms(d_slip) / rs[-1]
+        peak_error = 100 * (peak_ours - peak_ref) / peak_ref
         worst_rate, worst_slip = max(worst_rate, rate_rms), max(worst_slip, slip_rms)
-        print(f"figure: station_{km}km_slip_rate_rms: {rate_rms:.2f} % of peak {peak_ref:.3f} m/s")
-        print(f"figure: station_{km}km_peak_slip_rate_error: {100 * (peak_ours - peak_ref) / peak_ref:.2f} %")
-        print(f"figure: station_{km}km_slip_rms: {slip_rms:.2f} % of final {rs[-1]:.3f} m")
+        worst_peak = max(worst_peak, abs(peak_error))
+        report.figure(f"station_{km:g}km_slip_rate_rms", rate_rms, "%",
+                      f"of the reference peak {peak_ref:.3f} m/s, {len(compared)} samples")
+        report.figure(f"station_{km:g}km_peak_slip_rate_error", peak_error, "%")
+        report.figure(f"station_{km:g}km_slip_rms", slip_rms, "%", f"of the final slip {rs[-1]:.3f} m")
+    report.limit("slip-rate RMS (worst station)", worst_rate, a.max_rate_rms, "%")
+    report.limit("slip RMS (worst station)", worst_slip, a.max_slip_rms, "%")
+    report.limit("|peak slip-rate error| (worst station)", worst_peak, a.max_peak_rate_error, "%")
 
-    failures = []
-    for name, value, limit in (("rupture time RMS [%]", 100 * rupture_rms / mean_time, a.max_rupture_rms),
-                               ("slip-rate RMS [%]", worst_rate, a.max_rate_rms),
-                               ("slip RMS [%]", worst_slip, a.max_slip_rms),
-                               ("symmetry RMS [s]", sym, a.max_symmetry_rms)):
-        ok = value <= limit
-        print(("ok:   " if ok else "FAIL: ") + f"{name} {value:.4g} <= {limit:g}")
-        if not ok:
-            failures.append(name)
-    sys.exit(1 if failures else 0)
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("output")
+    p.add_argument("reference")
+    inf = math.inf
+    p.add_argument("--max-rupture-rms", type=float, default=inf, help="t_peak_strength, interpolated [%% of mean]")
+    p.add_argument("--max-rate-time-rms", type=float, default=inf, help="t_slip_rate, interpolated [%% of mean]")
+    p.add_argument("--max-points-rms", type=float, default=inf, help="t_peak_strength at own points [%% of mean]")
+    p.add_argument("--max-zigzag", type=float, default=inf, help="[s]")
+    p.add_argument("--max-symmetry-rms", type=float, default=inf, help="[s]")
+    p.add_argument("--max-rate-rms", type=float, default=inf, help="[%% of the peak slip rate]")
+    p.add_argument("--max-slip-rms", type=float, default=inf, help="[%% of the final slip]")
+    p.add_argument("--max-peak-rate-error", type=float, default=inf, help="|error| of the peak slip rate [%%]")
+    p.add_argument("--max-missing", type=float, default=0.01, help="fraction of compared points without a value")
+    p.add_argument("--x-max-km", type=float, default=15.0)
+    p.add_argument("--stations", default="3,6,9,12", help="km, comma-separated")
+    a = p.parse_args()
+    a.stations = [float(s) for s in a.stations.split(",")]
+    report = Report()
+    try:
+        ref = read_csv(os.path.join(a.reference, "rupture_time.csv"), ["x_m", "t_tau_s"])
+        taus = [t for x, t in zip(ref["x_m"], ref["t_tau_s"]) if 0 <= x <= 1000 * a.x_max_km]
+        mean_time = sum(taus) / len(taus)
+        print(f"mean reference rupture time (0-{a.x_max_km:g} km, {len(taus)} nodes): {mean_time:.4f} s")
+        compare_rupture_times(a, report, mean_time)
+        compare_stations(a, report)
+    except CompareError as e:
+        report.check(False, str(e))
+    print(f"{len(report.failures)} check(s) failed" if report.failures else "all checks passed")
+    sys.exit(1 if report.failures else 0)
 
 
 if __name__ == "__main__":

@@ -269,8 +269,13 @@ namespace fracas::interfaces
                       &out.slip_rate,
                       &out.shear,
                       &out.normal,
-                      &out.peak_strength})
+                      &out.peak_strength,
+                      &out.dissipated,
+                      &out.slip_path,
+                      &out.normal_slip_integral,
+                      &out.normal_weakening_integral})
         v->assign(n, 0.0);
+      previous_traction.assign(2 * n, 0.0);
       out.time_peak.assign(n, std::numeric_limits<double>::quiet_NaN());
       out.time_rate.assign(n, std::numeric_limits<double>::quiet_NaN());
       out.reported.assign(n, 0);
@@ -314,6 +319,8 @@ namespace fracas::interfaces
                 x[0], sigma_n0[p], tau0[p], friction_s[p], friction_d[p]);
               out.peak_strength[p] =
                 friction_s[p] * std::max(0.0, -sigma_n0[p]);
+              out.shear[p]  = tau0[p];
+              out.normal[p] = sigma_n0[p];
               out.reported[p] = in.owned[i] & 1;
             }
         }
@@ -363,9 +370,21 @@ namespace fracas::interfaces
                            fy = w * (dn * ny + dt * ty);
               // Work on the cells, the leapfrog energy identity:
               // -1/2 (F_n + F_n+1) . (jump_n+1 - jump_n), once over the ranks.
-              if (started && (in.owned[i] & 1))
-                work -= 0.5 * ((previous_force[2 * p] + fx) * (jx - previous_jump[2 * p]) +
-                               (previous_force[2 * p + 1] + fy) * (jy - previous_jump[2 * p + 1]));
+              // The energy dissipated at the point per unit length: the work of
+              // the total traction on the jump, by the same identity.
+              const double tx_total = t.normal * nx + t.shear * tx,
+                           ty_total = t.normal * ny + t.shear * ty;
+              if (started)
+                {
+                  if (in.owned[i] & 1)
+                    work -= 0.5 * ((previous_force[2 * p] + fx) * (jx - previous_jump[2 * p]) +
+                                   (previous_force[2 * p + 1] + fy) * (jy - previous_jump[2 * p + 1]));
+                  out.dissipated[p] +=
+                    0.5 * ((previous_traction[2 * p] + tx_total) * (jx - previous_jump[2 * p]) +
+                           (previous_traction[2 * p + 1] + ty_total) * (jy - previous_jump[2 * p + 1]));
+                }
+              previous_traction[2 * p]     = tx_total;
+              previous_traction[2 * p + 1] = ty_total;
               previous_force[2 * p]     = fx;
               previous_force[2 * p + 1] = fy;
               previous_jump[2 * p]      = jx;
@@ -458,7 +477,22 @@ namespace fracas::interfaces
            const double               rate_dt)
     {
       const double previous_shear = out.shear[p];
-      out.normal[p]               = t.normal;
+      // The kinematic integrals int |sigma_n| ds and int |sigma_n| min(s, D_c)
+      // ds over the slip path (trapezoidal), for checks of the dissipated work.
+      const double path      = states[p].slip_path;
+      const double increment = path - out.slip_path[p];
+      if (increment > 0)
+        {
+          const double dc = critical_slip[p];
+          const double a = std::abs(out.normal[p]), b = std::abs(t.normal);
+          out.normal_slip_integral[p] += 0.5 * (a + b) * increment;
+          out.normal_weakening_integral[p] +=
+            0.5 *
+            (a * std::min(out.slip_path[p], dc) + b * std::min(path, dc)) *
+            increment;
+        }
+      out.slip_path[p] = path;
+      out.normal[p]    = t.normal;
       out.shear[p]                = t.shear;
       out.slip[p]                 = states[p].plastic_slip;
       if (rate_dt > 0)
@@ -495,7 +529,8 @@ namespace fracas::interfaces
     std::vector<laws::FaultPointState> states;
     FaultPoints                        out;
     double                             previous_time = 0;
-    std::vector<double>                previous_jump, previous_force; ///< 2 per point
+    std::vector<double> previous_jump, previous_force,
+      previous_traction; ///< 2 per point
     double                             work    = 0;
     bool                               started = false;
   };

@@ -165,29 +165,50 @@ namespace fracas::postprocess
     {
       flush(simulator);
       const auto         &pts = simulator.fault_law()->points();
+      constexpr unsigned  width = 10;
       std::vector<double> rows;
       for (std::size_t p = 0; p < pts.x.size(); ++p)
         if (pts.reported[p])
-          rows.insert(
-            rows.end(),
-            {pts.x[p], pts.time_peak[p], pts.time_rate[p], pts.slip[p]});
+          rows.insert(rows.end(),
+                      {pts.x[p],
+                       pts.time_peak[p],
+                       pts.time_rate[p],
+                       pts.slip[p],
+                       pts.normal[p],
+                       pts.shear[p],
+                       pts.dissipated[p],
+                       pts.slip_path[p],
+                       pts.normal_slip_integral[p],
+                       pts.normal_weakening_integral[p]});
       const auto all =
         Utilities::MPI::gather(simulator.communicator(), rows, 0);
       if (rank != 0)
         return;
-      std::vector<std::array<double, 4>> sorted;
+      std::vector<std::array<double, width>> sorted;
       for (const auto &part : all)
-        for (std::size_t k = 0; k + 4 <= part.size(); k += 4)
-          sorted.push_back({{part[k], part[k + 1], part[k + 2], part[k + 3]}});
+        for (std::size_t k = 0; k + width <= part.size(); k += width)
+          {
+            sorted.emplace_back();
+            std::copy(part.begin() + k,
+                      part.begin() + k + width,
+                      sorted.back().begin());
+          }
       std::sort(sorted.begin(), sorted.end());
       std::ofstream times(dir + "/rupture_time.csv"),
-        slip(dir + "/final_slip.csv");
+        slip(dir + "/final_slip.csv"), state(dir + "/point_state.csv");
       times << "x,t_peak_strength,t_slip_rate\n" << std::setprecision(10);
       slip << "x,slip\n" << std::setprecision(10);
+      state << "x,slip,normal_traction,shear_traction,dissipated,slip_path,"
+               "normal_slip_integral,normal_weakening_integral\n"
+            << std::setprecision(10);
       for (const auto &r : sorted)
         {
           times << r[0] << "," << r[1] << "," << r[2] << "\n";
           slip << r[0] << "," << r[3] << "\n";
+          state << r[0] << "," << r[3];
+          for (unsigned int c = 4; c < width; ++c)
+            state << "," << r[c];
+          state << "\n";
         }
     }
 
@@ -286,6 +307,10 @@ namespace fracas::postprocess
     "fault",
     "The main fault: fault/receivers.csv (t,x,slip,slip_rate,shear_traction,"
     "normal_traction), fault/slip_rate_xt.csv, fault/rupture_time.csv "
-    "(x,t_peak_strength,t_slip_rate), fault/final_slip.csv; statistics columns "
+    "(x,t_peak_strength,t_slip_rate), fault/final_slip.csv, fault/point_state.csv "
+    "(x,slip,normal_traction,shear_traction [Pa], dissipated: the work of the total "
+    "traction on the jump [J/m^2], slip_path [m], normal_slip_integral int |sigma_n| ds [Pa m], "
+    "normal_weakening_integral int |sigma_n| min(s, D_c) ds [Pa m^2], at the end, per "
+    "integration point); statistics columns "
     "rupture_front_left/right [m], max_slip_rate [m/s], seismic_moment [N].")
 } // namespace fracas::postprocess

@@ -29,6 +29,13 @@ namespace fracas::interfaces
                                    ///< the peak strength [s]
     std::vector<double>
       time_rate; ///< first time the slip rate exceeded the threshold [s]
+    std::vector<double> dissipated; ///< work of the total traction on the
+                                    ///< jump since t = 0 [J/m^2]
+    std::vector<double> slip_path; ///< accumulated |slip increment| [m]
+    std::vector<double>
+      normal_slip_integral; ///< int |sigma_n| ds over the path [Pa m]
+    std::vector<double>
+      normal_weakening_integral; ///< int |sigma_n| min(s, D_c) ds [Pa m^2]
     std::vector<unsigned char>
       reported; ///< 1: this rank reports the point (minus cell owned)
   };
