@@ -42,6 +42,12 @@ namespace fracas
       discretization_->clear_face_tags();
     }
     print_offline_summary();
+    pcout << std::setprecision(6) << "Material: rho = " << material_.density
+          << " kg/m^3, c_p = " << material_.c_p
+          << " m/s, c_s = " << material_.c_s
+          << " m/s, E = " << material_.youngs_modulus()
+          << " Pa, nu = " << material_.poisson_ratio()
+          << ", mu = " << material_.mu() << " Pa\n";
     sigma0 = initial_stress_model->stress();
     if (pcout.is_active())
       initial_stress_model->print(pcout.get_stream());
@@ -360,6 +366,10 @@ namespace fracas
       Utilities::MPI::sum(3.0 * sizeof(double) *
                             time_integrator->displacement().size(),
                           mpi_communicator);
+    double streamed = op->streamed_bytes();
+    for (const auto &law : laws)
+      streamed += law->streamed_bytes();
+    streamed = Utilities::MPI::sum(streamed, mpi_communicator);
     pcout << std::setprecision(4) << "Done: " << current_step << " steps in "
           << seconds << " s wall, "
           << (seconds > 0 ? cells * current_step / seconds : 0.0)
@@ -368,6 +378,8 @@ namespace fracas
           << " MB over all ranks (" << resident / cells
           << " bytes/cell); offline data " << offline_bytes / cells
           << " bytes/cell, state u, v, f " << state_bytes / cells
-          << " bytes/cell\n";
+          << " bytes/cell\n"
+          << "Streamed per step (estimate from the array sizes): "
+          << streamed / cells << " bytes/cell\n";
   }
 } // namespace fracas

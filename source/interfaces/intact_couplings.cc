@@ -63,6 +63,16 @@ namespace fracas::interfaces
           *setup.data, setup.batch, mass, row_sums, derived().kernel());
       }
 
+      std::size_t
+      streamed_bytes() const override
+      {
+        // Per interface: the two cell indices, the 4 node bytes, k L, and
+        // whatever else the law's kernel reads (Derived::bytes_per_interface).
+        return std::size_t(setup.batch.end - setup.batch.begin) *
+               (2 * sizeof(std::uint32_t) + 4 + sizeof(double) +
+                Derived::extra_bytes_per_interface);
+      }
+
     protected:
       double               spring_factor = 1; ///< k h / E [-]
       core::EdgeQuadrature quadrature;
@@ -83,6 +93,9 @@ namespace fracas::interfaces
   class Penalty : public KernelLaw<Penalty>
   {
     friend class KernelLaw<Penalty>;
+
+  public:
+    static constexpr std::size_t extra_bytes_per_interface = 0;
 
   private:
     auto
@@ -167,6 +180,10 @@ namespace fracas::interfaces
   class InteriorPenalty : public KernelLaw<InteriorPenalty>
   {
     friend class KernelLaw<InteriorPenalty>;
+
+  public:
+    /// The normal and the length (the cells' gradients count with the cells).
+    static constexpr std::size_t extra_bytes_per_interface = 3 * sizeof(double);
 
   private:
     auto

@@ -418,6 +418,17 @@ namespace fracas::interfaces
       return work;
     }
 
+    std::size_t
+    streamed_bytes() const override
+    {
+      // Per interface: cells, nodes, normal, stiffness; per point: 6 inputs,
+      // the state, the previous jump, force and traction, and 11 outputs.
+      const std::size_t n_interfaces = setup.batch.end - setup.batch.begin;
+      return n_interfaces * (8 + 4 + 3 * 8) +
+             n_interfaces * quadrature.n *
+               (6 * 8 + sizeof(laws::FaultPointState) + 2 * 6 * 8 + 2 * 11 * 8);
+    }
+
     void
     add_stiffness_row_sums(const std::vector<double> &mass,
                            std::vector<double>       &row_sums) const override

@@ -58,6 +58,17 @@ namespace fracas::core
     double
     max_damping_rate() const;
 
+    /// Bytes advance_cells() streams per step over the owned cells: u, v, f
+    /// read and written, gradients, area, inverse mass, viscosity (an
+    /// estimate from the array sizes).
+    std::size_t
+    streamed_bytes() const
+    {
+      return std::size_t(data.cells.n_owned) *
+             (2 * 3 * 6 * sizeof(double) + 8 * sizeof(double) +
+              (has_damping() ? sizeof(double) : 0));
+    }
+
     bool
     has_damping() const
     {

@@ -96,6 +96,18 @@ namespace fracas::interfaces
     }
 
     /**
+     * Bytes that add_forces() reads or writes per step in the law's own
+     * arrays (an estimate from their sizes; the cells' u and f that it
+     * touches are counted with the cells, assumed in cache by the Morton
+     * order).
+     */
+    virtual std::size_t
+    streamed_bytes() const
+    {
+      return 0;
+    }
+
+    /**
      * The change of traction (x, y) that the plus side exerts on the minus
      * side at integration point q of interface i [Pa].
      */
