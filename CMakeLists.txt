@@ -14,11 +14,14 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 option(FRACAS_DEBUG_INFO "Compile with debug information (-g); off saves compile time and memory" OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# Flags that come after deal.II's own (which contain -g).
-set(FRACAS_EXTRA_FLAGS -Wall -Wextra)
+# Flags that come after deal.II's own (which contain -g). Every per-step file
+# (the cell kernel in the plain library, the interface laws in the deal.II
+# one) is compiled with the same optimisation.
+set(FRACAS_WARNING_FLAGS -Wall -Wextra)
 if(NOT FRACAS_DEBUG_INFO)
-  list(APPEND FRACAS_EXTRA_FLAGS -g0)
+  list(APPEND FRACAS_WARNING_FLAGS -g0)
 endif()
+set(FRACAS_EXTRA_FLAGS ${FRACAS_WARNING_FLAGS} -O3 -march=x86-64-v2)
 
 # Sources that do not include deal.II (the laws, the kernels, the mesh checks)
 # go into a plain C++ library: it compiles in seconds, and the unit tests of
@@ -41,7 +44,7 @@ target_include_directories(fracas_plain PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_features(fracas_plain PUBLIC cxx_std_17)
 target_link_libraries(fracas_plain PUBLIC MPI::MPI_CXX)
 set_target_properties(fracas_plain PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_options(fracas_plain PRIVATE -O3 -march=x86-64-v2 ${FRACAS_EXTRA_FLAGS})
+target_compile_options(fracas_plain PRIVATE ${FRACAS_EXTRA_FLAGS})
 
 # The application library: every deal.II source but main.cc. Shared, so that
 # the plugins' static registration objects are never dropped by the linker.

@@ -4,7 +4,7 @@
 #include <fracas/base/command_line.h>
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
-#include <fracas/simulator.h>
+#include <fracas/time_loop.h>
 
 #include <iostream>
 
@@ -22,7 +22,7 @@ namespace
     const fracas::CommandLine command_line =
       fracas::parse_command_line(argc, argv);
     dealii::ParameterHandler prm;
-    fracas::Simulator::declare_parameters(prm);
+    fracas::TimeLoop::declare_parameters(prm);
 
     switch (command_line.mode)
       {
@@ -37,7 +37,7 @@ namespace
         case fracas::CommandLine::Mode::validate:
           {
             fracas::read_parameters(prm, command_line);
-            fracas::Simulator simulator(MPI_COMM_WORLD);
+            fracas::TimeLoop simulator(MPI_COMM_WORLD);
             simulator.parse_parameters(prm);
             if (is_root())
               std::cout << command_line.parameter_file << ": valid\n";
@@ -46,7 +46,7 @@ namespace
         case fracas::CommandLine::Mode::run:
           {
             fracas::read_parameters(prm, command_line);
-            fracas::Simulator simulator(MPI_COMM_WORLD);
+            fracas::TimeLoop simulator(MPI_COMM_WORLD);
             simulator.parse_parameters(prm);
             simulator.run();
             return 0;

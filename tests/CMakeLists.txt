@@ -232,7 +232,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(laws_test ${CMAKE_CURRENT_SOURCE_DIR}/unit/laws_test.cc)
 target_link_libraries(laws_test fracas_plain GTest::gtest GTest::gtest_main)
-target_compile_options(laws_test PRIVATE -O1 ${FRACAS_EXTRA_FLAGS})
+target_compile_options(laws_test PRIVATE ${FRACAS_WARNING_FLAGS} -O1)
 gtest_discover_tests(laws_test TEST_PREFIX "laws/")
 
 # --- main fault: TPV3-2D against SEM2DPACK ------------------------------------------

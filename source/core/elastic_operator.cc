@@ -3,25 +3,29 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace fracas::core
 {
-  ElasticOperator::ElasticOperator(const OfflineData &data,
-                                   const Material    &material,
-                                   const double       damping_fraction)
+  ElasticOperator::ElasticOperator(const OfflineData         &data,
+                                   const Material            &material,
+                                   const std::vector<double> &damping_fraction)
     : data(data)
     , density(material.density)
     , lambda(material.lambda())
     , mu(material.mu())
   {
-    if (damping_fraction > 0)
+    const bool damped = std::any_of(damping_fraction.begin(),
+                                    damping_fraction.end(),
+                                    [](double x) { return x > 0; });
+    if (damped)
       {
         // Munjiza: eta_crit = 2 h sqrt(E rho), h the cell size.
         const double root =
           std::sqrt(material.youngs_modulus() * material.density);
         viscosity.resize(data.cells.n_owned);
         for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
-          viscosity[c] = damping_fraction * 2 * data.cells.size[c] * root;
+          viscosity[c] = damping_fraction[c] * 2 * data.cells.size[c] * root;
       }
   }
 
@@ -37,7 +41,7 @@ namespace fracas::core
     plane_strain_stress(lambda, mu, e, stress);
   }
 
-  template <bool damped, bool account>
+  template <bool damped, bool account, bool store_stress>
   double
   ElasticOperator::cell_loop(const std::uint32_t begin,
                              const std::uint32_t end,
@@ -45,7 +49,8 @@ namespace fracas::core
                              const double       *inverse_mass,
                              double             *u,
                              double             *v,
-                             double             *f) const
+                             double             *f,
+                             double             *stress) const
   {
     const double *area       = data.cells.area.data();
     const double *grad       = data.cells.gradient.data();
@@ -72,6 +77,9 @@ namespace fracas::core
         triangle_strain(gx, gy, uc, e);
         double s[3];
         plane_strain_stress(lambda, mu, e, s);
+        if constexpr (store_stress)
+          for (unsigned int k = 0; k < 3; ++k)
+            stress[3 * std::size_t(c) + k] = s[k];
         if constexpr (damped)
           {
             // Viscous stress eta * sym(grad v): eta (edot_xx, edot_yy,
@@ -106,13 +114,32 @@ namespace fracas::core
                                  double             *u,
                                  double             *v,
                                  double             *f,
-                                 const bool          account) const
+                                 const bool          account,
+                                 double             *stress) const
   {
+    const auto run = [&](auto damped, auto accounted) {
+      constexpr bool d = decltype(damped)::value,
+                     a = decltype(accounted)::value;
+      return stress ? cell_loop<d, a, true>(
+                        begin, end, dt, inverse_mass, u, v, f, stress) :
+                      cell_loop<d, a, false>(
+                        begin, end, dt, inverse_mass, u, v, f, stress);
+    };
+    using yes = std::true_type;
+    using no  = std::false_type;
     if (!has_damping())
-      return cell_loop<false, false>(begin, end, dt, inverse_mass, u, v, f);
-    return account ?
-             cell_loop<true, true>(begin, end, dt, inverse_mass, u, v, f) :
-             cell_loop<true, false>(begin, end, dt, inverse_mass, u, v, f);
+      return run(no(), no());
+    return account ? run(yes(), yes()) : run(yes(), no());
+  }
+
+  void
+  ElasticOperator::compute_stress(const std::uint32_t begin,
+                                  const std::uint32_t end,
+                                  const double       *u,
+                                  double             *stress) const
+  {
+    for (std::uint32_t c = begin; c < end; ++c)
+      cell_stress(u + 6 * std::size_t(c), c, stress + 3 * std::size_t(c));
   }
 
   double

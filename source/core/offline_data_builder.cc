@@ -56,20 +56,11 @@ namespace fracas::core
       return 0;
     }
 
-    InterfaceKind
-    kind_of(const types::manifold_id id)
-    {
-      if (id == mesh::face_tag::fault)
-        return InterfaceKind::fault;
-      if (id == mesh::face_tag::energy_surface)
-        return InterfaceKind::energy_surface;
-      return InterfaceKind::plain;
-    }
-
-    /// One interface before sorting by kind.
+    /// One interface before sorting by class.
     struct RawInterface
     {
-      InterfaceKind               kind;
+      InterfaceClass              kind;
+      bool                        on_energy_surface, on_fault;
       std::uint32_t               minus, plus;
       std::array<std::uint8_t, 4> nodes;
       double                      nx, ny, length;
@@ -187,7 +178,8 @@ namespace fracas::core
     make_interface(const CellIterator                          &cell,
                    const unsigned int                           f,
                    const CellIterator                          &neighbour,
-                   const std::map<CellIterator, std::uint32_t> &index)
+                   const std::map<CellIterator, std::uint32_t> &index,
+                   const InterfaceClassifier                   &classify)
     {
       const bool cell_is_minus = cell->global_active_cell_index() <
                                  neighbour->global_active_cell_index();
@@ -196,7 +188,11 @@ namespace fracas::core
       const auto          face  = cell->face(f);
       const unsigned int  a = face->vertex_index(0), b = face->vertex_index(1);
       RawInterface        r;
-      r.kind  = kind_of(face->manifold_id());
+      const auto          centre = face->center();
+      r.on_fault                 = face->manifold_id() == mesh::face_tag::fault;
+      r.kind                     = classify(r.on_fault, centre[0], centre[1]);
+      r.on_energy_surface =
+        face->manifold_id() == mesh::face_tag::energy_surface;
       r.minus = index.at(minus);
       r.plus  = index.at(plus);
       r.nodes = {{static_cast<std::uint8_t>(local_node(minus, a)),
@@ -228,6 +224,10 @@ namespace fracas::core
       out.begin.fill(0);
       for (const auto &r : raw)
         {
+          if (r.on_energy_surface)
+            out.energy_surface.push_back(out.cell_minus.size());
+          if (r.on_fault)
+            out.fault_edges.push_back(out.cell_minus.size());
           out.cell_minus.push_back(r.minus);
           out.cell_plus.push_back(r.plus);
           out.nodes.insert(out.nodes.end(), r.nodes.begin(), r.nodes.end());
@@ -299,7 +299,8 @@ namespace fracas::core
   } // namespace
 
   OfflineData
-  build_offline_data(const parallel::fullydistributed::Triangulation<2> &tria)
+  build_offline_data(const parallel::fullydistributed::Triangulation<2> &tria,
+                     const InterfaceClassifier &classify)
   {
     OfflineData               data;
     std::vector<CellIterator> ordered;
@@ -321,10 +322,43 @@ namespace fracas::core
               neighbour->global_active_cell_index() <
                 cell->global_active_cell_index())
             continue;
-          raw.push_back(make_interface(cell, f, neighbour, index));
+          raw.push_back(make_interface(cell, f, neighbour, index, classify));
         }
     fill_interfaces(data.interfaces, raw, data.cells);
     data.ghosts = make_ghost_plan(ordered, data.cells);
     return data;
+  }
+
+  void
+  add_point_geometry(OfflineData         &data,
+                     const InterfaceClass c,
+                     const unsigned int   n_per_interface,
+                     const double        *s,
+                     const double        *w)
+  {
+    const Interfaces &in     = data.interfaces;
+    PointGeometry    &points = data.points[static_cast<unsigned>(c)];
+    points                   = PointGeometry();
+    points.n_per_interface   = n_per_interface;
+    for (unsigned int q = 0; q < n_per_interface; ++q)
+      {
+        points.s[q] = s[q];
+        points.w[q] = w[q];
+      }
+    const unsigned int k = static_cast<unsigned>(c);
+    for (std::uint32_t i = in.begin[k]; i < in.begin[k + 1]; ++i)
+      {
+        const double *xm =
+          &data.cells.coordinates[6 * std::size_t(in.cell_minus[i])];
+        const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
+        for (unsigned int q = 0; q < n_per_interface; ++q)
+          {
+            points.x.push_back((1 - s[q]) * xm[2 * nodes[0]] +
+                               s[q] * xm[2 * nodes[1]]);
+            points.y.push_back((1 - s[q]) * xm[2 * nodes[0] + 1] +
+                               s[q] * xm[2 * nodes[1] + 1]);
+            points.weight.push_back(w[q] * in.length[i]);
+          }
+      }
   }
 } // namespace fracas::core

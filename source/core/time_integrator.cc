@@ -1,23 +1,27 @@
+#include <fracas/base/input_error.h>
 #include <fracas/core/time_integrator.h>
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 
 namespace fracas::core
 {
-  TimeIntegrator::TimeIntegrator(
-    const OfflineData                             &data,
-    const ElasticOperator                         &op,
-    const std::vector<interfaces::InterfaceLaw *> &laws,
-    const BoundaryConditions                      &boundary,
-    const PointSource                             &source,
-    GhostExchange                                 &exchange,
-    const double                                   density)
+  TimeIntegrator::TimeIntegrator(const OfflineData        &data,
+                                 const ElasticOperator    &op,
+                                 const Couplings          &couplings,
+                                 const BoundaryConditions &boundary,
+                                 const PointSource        &source,
+                                 GhostExchange            &exchange,
+                                 const double              density,
+                                 const TimeParameters     &parameters)
     : data(data)
     , op(op)
-    , laws(laws)
+    , couplings(couplings)
     , boundary(boundary)
     , source(source)
     , exchange(exchange)
+    , time_parameters(parameters)
     , mass(data.cells.n_total())
     , inverse_mass(data.cells.n_total())
     , u(dofs_per_cell * std::size_t(data.cells.n_total()), 0.0)
@@ -29,6 +33,71 @@ namespace fracas::core
         mass[c]         = density * data.cells.area[c] / 3.0;
         inverse_mass[c] = 1.0 / mass[c];
       }
+    if (couplings.needs_cell_stress())
+      stress.assign(3 * std::size_t(data.cells.n_total()), 0.0);
+  }
+
+  namespace
+  {
+    double
+    max_over_ranks(const double value, const MPI_Comm comm)
+    {
+      double result = value;
+      MPI_Allreduce(&value, &result, 1, MPI_DOUBLE, MPI_MAX, comm);
+      return result;
+    }
+
+    std::string
+    format(const double value)
+    {
+      std::ostringstream out;
+      out.precision(6);
+      out << value;
+      return out.str();
+    }
+  } // namespace
+
+  StableStep
+  TimeIntegrator::setup_time_step(const MPI_Comm comm)
+  {
+    std::vector<double> row_sums(dofs_per_cell *
+                                   std::size_t(data.cells.n_total()),
+                                 0.0);
+    couplings.add_stiffness_row_sums(mass, row_sums);
+    boundary.add_stiffness_row_sums(mass, row_sums);
+    const double coupling_bound =
+      *std::max_element(row_sums.begin(),
+                        row_sums.begin() +
+                          dofs_per_cell * std::size_t(data.cells.n_owned));
+    const double element_bound = op.max_element_eigenvalue();
+    const double omega =
+      std::sqrt(max_over_ranks(element_bound + coupling_bound, comm));
+    const double xi = max_over_ranks(op.max_damping_rate(), comm) / (2 * omega);
+    stable.stable_dt      = 2.0 / omega * (std::sqrt(1 + xi * xi) - xi);
+    stable.element_bound  = max_over_ranks(element_bound, comm);
+    stable.coupling_bound = max_over_ranks(coupling_bound, comm);
+    stable.damping_ratio  = xi;
+    if (time_parameters.user_time_step > 0)
+      {
+        if (!(time_parameters.user_time_step <= stable.stable_dt))
+          throw InputError(
+            "Time/Time step = " + format(time_parameters.user_time_step) +
+            " s is above the stable bound " + format(stable.stable_dt) +
+            " s (of this mesh, material, coupling and damping); choose at most that.");
+        dt = time_parameters.user_time_step;
+      }
+    else
+      dt = time_parameters.cfl_number * stable.stable_dt;
+    stable.dt = dt;
+    return stable;
+  }
+
+  bool
+  TimeIntegrator::finished() const
+  {
+    return current_time >= time_parameters.end_time - 1e-6 * dt ||
+           (time_parameters.max_steps > 0 &&
+            current_step >= time_parameters.max_steps);
   }
 
   void
@@ -37,8 +106,13 @@ namespace fracas::core
     std::fill(f.begin() + dofs_per_cell * std::size_t(data.cells.n_owned),
               f.end(),
               0.0);
-    for (auto *law : laws)
-      law->add_forces(u.data(), f.data(), time);
+    if (!stress.empty())
+      op.compute_stress(data.cells.n_owned,
+                        data.cells.n_total(),
+                        u.data(),
+                        stress.data());
+    couplings.add_forces(
+      {u.data(), stress.empty() ? nullptr : stress.data(), time}, f.data());
     boundary.add_penalty_forces(u.data(), f.data());
     source.add_force(time, f.data());
   }
@@ -116,9 +190,12 @@ namespace fracas::core
   }
 
   void
-  TimeIntegrator::initialize(const double time, const double dt)
+  TimeIntegrator::initialize()
   {
-    half_step = 0.5 * dt;
+    const double time = 0;
+    current_time      = 0;
+    current_step      = 0;
+    half_step         = 0.5 * dt;
     // F_0 at u_0 (v holds v_0 for the damping), then v_{-1/2} = v_0 - dt/2 M^-1
     // F_0.
     exchange.exchange(u.data());
@@ -129,7 +206,8 @@ namespace fracas::core
                      u.data(),
                      v.data(),
                      f.data(),
-                     false);
+                     false,
+                     stress.empty() ? nullptr : stress.data());
     add_coupling_forces(time);
     const std::vector<double> v0(v);
     for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
@@ -159,8 +237,10 @@ namespace fracas::core
   }
 
   void
-  TimeIntegrator::step(const double time, const double dt)
+  TimeIntegrator::step()
   {
+    const double time        = current_time;
+    double      *cell_stress = stress.empty() ? nullptr : stress.data();
     // The work of the non-conservative forces G over [t_n, t_n+1] follows
     // the leapfrog energy identity, dt/2 (G_n + G_n+1) . v_n+1/2.
     apply_dashpots(dt);
@@ -173,7 +253,8 @@ namespace fracas::core
                                          u.data(),
                                          v.data(),
                                          f.data(),
-                                         accounting);
+                                         accounting,
+                                         cell_stress);
     exchange.start(u.data());
     dissipated += op.advance_cells(n_send,
                                    n_owned,
@@ -182,7 +263,8 @@ namespace fracas::core
                                    u.data(),
                                    v.data(),
                                    f.data(),
-                                   accounting);
+                                   accounting,
+                                   cell_stress);
     exchange.finish();
     add_coupling_forces(time + dt);
     v_now_valid = false;
@@ -192,11 +274,13 @@ namespace fracas::core
         account.source_work += 0.5 * dt *
                                (source.work_rate(time, v.data()) +
                                 source.work_rate(time + dt, v.data()));
-        std::vector<double> next;
-        dashpot_velocities(next);
-        account.absorbed += 0.5 * dt * dashpot_work(dashpot_v_now, next);
-        dashpot_v_now.swap(next);
+        dashpot_velocities(dashpot_v_next);
+        account.absorbed +=
+          0.5 * dt * dashpot_work(dashpot_v_now, dashpot_v_next);
+        dashpot_v_now.swap(dashpot_v_next);
       }
+    current_time += dt;
+    ++current_step;
   }
 
   void
@@ -246,17 +330,13 @@ namespace fracas::core
   double
   TimeIntegrator::stored_interface_energy() const
   {
-    double energy = boundary.penalty_energy(u.data());
-    for (const auto *law : laws)
-      energy += law->stored_energy(u.data());
-    return energy;
+    return boundary.penalty_energy(u.data()) +
+           couplings.stored_energy(u.data());
   }
+
   double
   TimeIntegrator::interface_work() const
   {
-    double work = 0;
-    for (const auto *law : laws)
-      work += law->work_on_bulk();
-    return work;
+    return couplings.work_on_bulk();
   }
 } // namespace fracas::core

@@ -8,6 +8,35 @@
 namespace fracas::initial_stress
 {
   void
+  declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Initial stress");
+    prm.declare_entry(
+      "Model",
+      "uniform",
+      dealii::Patterns::Selection(Registry::names()),
+      "The initial stress sigma0 (the solution is the change from it):" +
+        Registry::documentation());
+    Registry::declare_parameters(prm);
+    prm.leave_subsection();
+  }
+
+  std::unique_ptr<Interface>
+  parse_parameters(dealii::ParameterHandler &prm,
+                   const core::Material     &material)
+  {
+    prm.enter_subsection("Initial stress");
+    const std::string model  = prm.get("Model");
+    auto              result = Registry::create(model, "Initial stress/Model");
+    prm.enter_subsection(model);
+    result->parse_parameters(prm);
+    prm.leave_subsection();
+    prm.leave_subsection();
+    result->initialize(material);
+    return result;
+  }
+
+  void
   Interface::print(std::ostream &out) const
   {
     const auto   s      = stress();

@@ -7,7 +7,7 @@
 
 #include <fracas/core/constant_strain.h>
 #include <fracas/core/edge_quadrature.h>
-#include <fracas/interfaces/registry.h>
+#include <fracas/interfaces/interface_law.h>
 #include <fracas/interfaces/springs.h>
 
 #include <cmath>
@@ -37,30 +37,39 @@ namespace fracas::interfaces
      * k L = spring_factor * E / h * L are set up here.
      */
     template <typename Derived>
-    class KernelLaw : public InterfaceLaw
+    class KernelLaw : public GlueLaw
     {
     public:
       void
       initialize(const Setup &s) override
       {
-        InterfaceLaw::initialize(s);
-        quadrature = core::EdgeQuadrature(s.points_per_edge);
+        GlueLaw::initialize(s);
+        quadrature = s.quadrature;
         k_length   = spring_constants(s, spring_factor);
       }
 
       void
-      add_forces(const double *u, double *force, double) override
+      add_forces(const ForceInput &input, double *force) override
       {
-        for_each_interface(
-          *setup.data, setup.batch, u, force, derived().kernel());
+        const std::uint32_t *minus  = setup.data->interfaces.cell_minus.data();
+        const std::uint32_t *plus   = setup.data->interfaces.cell_plus.data();
+        const auto           kernel = derived().kernel(input.cell_stress);
+        const double        *u      = input.u;
+        for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+          {
+            const std::size_t m = 6 * std::size_t(minus[i]),
+                              p = 6 * std::size_t(plus[i]);
+            kernel(i, u + m, u + p, force + m, force + p);
+          }
       }
 
       void
       add_stiffness_row_sums(const std::vector<double> &mass,
                              std::vector<double>       &row_sums) const override
       {
+        // Probed with unit displacements: the stresses come from them.
         add_probed_row_sums(
-          *setup.data, setup.batch, mass, row_sums, derived().kernel());
+          *setup.data, setup.batch, mass, row_sums, derived().kernel(nullptr));
       }
 
       std::size_t
@@ -99,7 +108,7 @@ namespace fracas::interfaces
 
   private:
     auto
-    kernel() const
+    kernel(const double *) const
     {
       return [this,
               nodes = setup.data->interfaces.nodes.data(),
@@ -186,14 +195,17 @@ namespace fracas::interfaces
     static constexpr std::size_t extra_bytes_per_interface = 3 * sizeof(double);
 
   private:
+    /// The kernel on interface i; the cells' stresses are read from
+    /// @p cell_stress (computed once per step by the cell pass), or, if it is
+    /// nullptr, computed from um, up (the probe of the stable-step bound).
     auto
-    kernel() const
+    kernel(const double *cell_stress) const
     {
-      return [this](std::uint32_t i,
-                    const double *um,
-                    const double *up,
-                    double       *fm,
-                    double       *fp) {
+      return [this, cell_stress](std::uint32_t i,
+                                 const double *um,
+                                 const double *up,
+                                 double       *fm,
+                                 double       *fp) {
         const core::Interfaces &in          = setup.data->interfaces;
         const std::uint8_t     *nodes       = &in.nodes[4 * std::size_t(i)];
         const double            half_length = 0.5 * in.length[i];
@@ -202,7 +214,14 @@ namespace fracas::interfaces
 
         // Consistency: the minus side is pulled by the average traction.
         double t[2];
-        average_traction(i, um, up, t);
+        if (cell_stress)
+          average_traction(nx,
+                           ny,
+                           cell_stress + 3 * std::size_t(in.cell_minus[i]),
+                           cell_stress + 3 * std::size_t(in.cell_plus[i]),
+                           t);
+        else
+          average_traction(i, um, up, t);
         // Symmetry: S = C : sym(J (x) n), J = int (u_minus - u_plus) ds.
         double J[2];
         for (unsigned int d = 0; d < 2; ++d)
@@ -253,6 +272,12 @@ namespace fracas::interfaces
       mu     = s.material.mu();
     }
 
+    bool
+    needs_cell_stress() const override
+    {
+      return true;
+    }
+
     double
     stored_energy(const double *u) const override
     {
@@ -290,7 +315,7 @@ namespace fracas::interfaces
       core::plane_strain_stress(lambda, mu, e, s);
     }
 
-    /// {sigma} n of interface i.
+    /// {sigma} n of interface i, the stresses computed from um, up.
     void
     average_traction(const std::uint32_t i,
                      const double       *um,
@@ -301,10 +326,23 @@ namespace fracas::interfaces
       double                  sm[3], sp[3];
       stress(in.cell_minus[i], um, sm);
       stress(in.cell_plus[i], up, sp);
-      const double nx = in.normal[2 * std::size_t(i)],
-                   ny = in.normal[2 * std::size_t(i) + 1];
-      t[0]            = 0.5 * ((sm[0] + sp[0]) * nx + (sm[2] + sp[2]) * ny);
-      t[1]            = 0.5 * ((sm[2] + sp[2]) * nx + (sm[1] + sp[1]) * ny);
+      average_traction(in.normal[2 * std::size_t(i)],
+                       in.normal[2 * std::size_t(i) + 1],
+                       sm,
+                       sp,
+                       t);
+    }
+
+    /// {sigma} n from the two cells' stresses.
+    static void
+    average_traction(const double  nx,
+                     const double  ny,
+                     const double *sm,
+                     const double *sp,
+                     double        t[2])
+    {
+      t[0] = 0.5 * ((sm[0] + sp[0]) * nx + (sm[2] + sp[2]) * ny);
+      t[1] = 0.5 * ((sm[2] + sp[2]) * nx + (sm[1] + sp[1]) * ny);
     }
 
     /// Adds 1/2 S . grad N_i to the three nodes of a cell.
@@ -351,12 +389,12 @@ namespace fracas::interfaces
   };
 
 
-  FRACAS_REGISTER_INTERFACE_LAW(
+  FRACAS_REGISTER_GLUE_LAW(
     Penalty,
     "penalty",
     "The FDEM joint (as in HOSS): traction = k [u], k = Penalty factor * E / h. "
     "Cheap; its compliance softens the medium by about 1/factor.")
-  FRACAS_REGISTER_INTERFACE_LAW(
+  FRACAS_REGISTER_GLUE_LAW(
     InteriorPenalty,
     "interior penalty",
     "Symmetric interior penalty DG coupling: average traction, symmetry term "

@@ -1,7 +1,6 @@
 #include <deal.II/base/mpi.h>
 
 #include <fracas/postprocess/interface.h>
-#include <fracas/simulator.h>
 
 #include <algorithm>
 #include <cmath>
@@ -32,16 +31,16 @@ namespace fracas::postprocess
     }
 
     std::string
-    execute(const Simulator &simulator, Statistics &statistics) override
+    execute(const View &view, Statistics &statistics) override
     {
-      const MPI_Comm comm = simulator.communicator();
-      const auto    &ti   = simulator.integrator();
+      const MPI_Comm comm = view.communicator();
+      const auto    &ti   = view.integrator();
       const auto     sum  = [comm](double value) {
         return dealii::Utilities::MPI::sum(value, comm);
       };
       const double kinetic = sum(ti.kinetic_energy());
-      const double strain  = sum(
-        simulator.elastic_operator().strain_energy(ti.displacement().data()));
+      const double strain =
+        sum(view.elastic_operator().strain_energy(ti.displacement().data()));
       const double interface = sum(ti.stored_interface_energy());
       const auto   account   = ti.energy_account();
       const double viscous   = sum(account.viscous);
@@ -49,7 +48,7 @@ namespace fracas::postprocess
       const double source    = sum(account.source_work);
       const double fault     = sum(ti.interface_work());
       const double total     = kinetic + strain + interface;
-      if (simulator.step_number() == 0)
+      if (view.step_number() == 0)
         initial_total = total;
       const double residual =
         total + viscous + absorbed - source - fault - initial_total;
@@ -65,7 +64,10 @@ namespace fracas::postprocess
       statistics.add("source_work", source);
       statistics.add("interface_work", fault);
       statistics.add("energy_balance_residual", residual / scale);
-      statistics.add("max_speed", max_speed(simulator));
+      // The interface laws' own terms, by name (dissipated by mechanism).
+      for (const auto &term : view.interfaces().energy_terms())
+        statistics.add(term.name, sum(term.value));
+      statistics.add("max_speed", max_speed(view));
       std::ostringstream line;
       line.precision(6);
       line << "E = " << total << " J/m, balance residual "
@@ -75,15 +77,15 @@ namespace fracas::postprocess
 
   private:
     static double
-    max_speed(const Simulator &simulator)
+    max_speed(const View &view)
     {
-      const auto       &v = simulator.integrator().velocity();
+      const auto       &v = view.integrator().velocity();
       const std::size_t n_nodes =
-        3 * std::size_t(simulator.offline_data().cells.n_owned);
+        3 * std::size_t(view.offline_data().cells.n_owned);
       double result = 0;
       for (std::size_t k = 0; k < n_nodes; ++k)
         result = std::max(result, std::hypot(v[2 * k], v[2 * k + 1]));
-      return dealii::Utilities::MPI::max(result, simulator.communicator());
+      return dealii::Utilities::MPI::max(result, view.communicator());
     }
 
     double initial_total = 0;
@@ -96,5 +98,7 @@ namespace fracas::postprocess
     "viscous_dissipation, absorbed_energy, source_work [J/m], "
     "interface_work (of friction on the cells), "
     "energy_balance_residual (relative to the initial energy or the source "
-    "work) and max_speed [m/s], for the whole domain at each output step.")
+    "work) and max_speed [m/s], for the whole domain at each output step; and the "
+    "energy terms the interface laws name (e.g. fault_work, fault_frictional_work, "
+    "fault_heat [J/m]).")
 } // namespace fracas::postprocess

@@ -6,7 +6,6 @@
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
 #include <fracas/postprocess/interface.h>
-#include <fracas/simulator.h>
 
 #include <cmath>
 #include <sstream>
@@ -63,11 +62,11 @@ namespace fracas::postprocess
     }
 
     std::string
-    execute(const Simulator &simulator, Statistics &statistics) override
+    execute(const View &view, Statistics &statistics) override
     {
-      const core::Cells &cells = simulator.offline_data().cells;
-      const auto        &u     = simulator.integrator().displacement();
-      exact.set_time(simulator.time());
+      const core::Cells &cells = view.offline_data().cells;
+      const auto        &u     = view.integrator().displacement();
+      exact.set_time(view.time());
       double sums[5] = {
         0, 0, 0, 0, 0}; // |e|^2, |u_exact|^2, x |u|^2, |u|^2 (x > 0)
       for (std::uint32_t c = 0; c < cells.n_owned; ++c)
@@ -89,7 +88,7 @@ namespace fracas::postprocess
               }
           }
       Utilities::MPI::sum(ArrayView<const double>(sums, 4),
-                          simulator.communicator(),
+                          view.communicator(),
                           ArrayView<double>(sums, 4));
       const double error    = std::sqrt(sums[0]);
       const double relative = sums[1] > 0 ? error / std::sqrt(sums[1]) : 0.0;

@@ -5,7 +5,6 @@
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
 #include <fracas/postprocess/interface.h>
-#include <fracas/simulator.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +17,70 @@
 namespace fracas::postprocess
 {
   using namespace dealii;
+
+  namespace
+  {
+    /**
+     * The fault law's points as the output sees them, in its convention: x
+     * along the fault, slip = u(+y side) - u(-y side) along +x, shear
+     * traction on the -y side along +x, normal traction tension positive;
+     * times NaN until reached. Fields are read by name from the law.
+     */
+    struct FaultPoints
+    {
+      const std::vector<double> &x, &weight;
+      std::vector<unsigned char> reported; ///< 1: this rank reports the point
+      const std::vector<double> &slip, &slip_rate, &shear, &normal, &time_peak,
+        &time_rate;
+
+      static const std::vector<double> &
+      field(const interfaces::InterfaceLaw &law, const std::string &name)
+      {
+        const std::vector<double> *f = law.field(name);
+        require(
+          f != nullptr,
+          "Postprocessors/List of postprocessors: `fault' needs the field `" +
+            name + "' of the fault law, which it does not have.");
+        return *f;
+      }
+
+      explicit FaultPoints(const View &view)
+        : x(geometry(view).x)
+        , weight(geometry(view).weight)
+        , slip(field(law(view), "slip"))
+        , slip_rate(field(law(view), "slip_rate"))
+        , shear(field(law(view), "shear_traction"))
+        , normal(field(law(view), "normal_traction"))
+        , time_peak(field(law(view), "time_peak_strength"))
+        , time_rate(field(law(view), "time_slip_rate"))
+      {
+        const core::Interfaces &in = view.offline_data().interfaces;
+        const auto             &g  = geometry(view);
+        const std::uint32_t     begin =
+          in.begin[static_cast<unsigned>(core::InterfaceClass::fault)];
+        reported.resize(g.n());
+        for (std::size_t p = 0; p < g.n(); ++p)
+          reported[p] = in.owned[begin + p / g.n_per_interface] & 1;
+      }
+
+      static const core::PointGeometry &
+      geometry(const View &view)
+      {
+        return view.offline_data()
+          .points[static_cast<unsigned>(core::InterfaceClass::fault)];
+      }
+
+      static const interfaces::InterfaceLaw &
+      law(const View &view)
+      {
+        const auto *l = view.interfaces().law(core::InterfaceClass::fault);
+        require(
+          l != nullptr,
+          "Postprocessors/List of postprocessors: `fault' needs Interfaces/Fault law (not `none').");
+        return *l;
+      }
+    };
+  } // namespace
 
   /**
    * The main fault's output (needs Interfaces/Fault law): receivers,
@@ -66,20 +129,18 @@ namespace fracas::postprocess
     }
 
     void
-    initialize(const Simulator &simulator) override
+    initialize(const View &view) override
     {
-      require(
-        simulator.fault_law() != nullptr,
-        "Postprocessors/List of postprocessors: `fault' needs Interfaces/Fault law (not `none').");
-      const auto    &pts  = simulator.fault_law()->points();
-      const MPI_Comm comm = simulator.communicator();
+      points              = std::make_unique<FaultPoints>(view);
+      const auto    &pts  = *points;
+      const MPI_Comm comm = view.communicator();
       rank                = Utilities::MPI::this_mpi_process(comm);
       for (double &x : receiver_x)
-        x *= simulator.length_unit();
+        x *= view.length_unit();
       mine.clear();
       for (const double xr : receiver_x)
         mine.push_back(locate(pts, xr, comm));
-      dir = simulator.output_directory() + "/fault";
+      dir = view.output_directory() + "/fault";
       if (rank == 0)
         {
           std::filesystem::create_directories(dir);
@@ -89,23 +150,23 @@ namespace fracas::postprocess
             std::ofstream(dir + "/slip_rate_xt.csv") << "t,x,slip_rate\n";
         }
       next_field = 0;
-      after_step(simulator);
+      after_step(view);
     }
 
     void
-    after_step(const Simulator &simulator) override
+    after_step(const View &view) override
     {
-      const auto &pts = simulator.fault_law()->points();
-      if (simulator.step_number() % every == 0)
+      const auto &pts = *points;
+      if (view.step_number() % every == 0)
         for (std::size_t r = 0; r < mine.size(); ++r)
           if (mine[r].left >= 0)
             {
-              const Receiver &c = mine[r];
-              const auto mix = [&](const std::vector<double> &v) {
+              const Receiver &c   = mine[r];
+              const auto      mix = [&](const std::vector<double> &v) {
                 return (1 - c.weight) * v[c.left] + c.weight * v[c.right];
               };
               buffer.insert(buffer.end(),
-                            {simulator.time(),
+                            {view.time(),
                              receiver_x[r],
                              mix(pts.slip),
                              mix(pts.slip_rate),
@@ -113,21 +174,21 @@ namespace fracas::postprocess
                              mix(pts.normal)});
             }
       if (field_interval > 0 &&
-          simulator.time() >= next_field - 1e-6 * simulator.time_step())
+          view.time() >= next_field - 1e-6 * view.time_step())
         {
           for (std::size_t p = 0; p < pts.x.size(); ++p)
             if (pts.reported[p])
               field.insert(field.end(),
-                           {simulator.time(), pts.x[p], pts.slip_rate[p]});
+                           {view.time(), pts.x[p], pts.slip_rate[p]});
           next_field += field_interval;
         }
     }
 
     std::string
-    execute(const Simulator &simulator, Statistics &statistics) override
+    execute(const View &view, Statistics &statistics) override
     {
-      flush(simulator);
-      const auto &pts      = simulator.fault_law()->points();
+      flush(view);
+      const auto &pts      = *points;
       double      front[2] = {std::numeric_limits<double>::max(),
                               -std::numeric_limits<double>::max()};
       double      max_rate = 0, moment = 0;
@@ -140,9 +201,9 @@ namespace fracas::postprocess
                 front[1] = std::max(front[1], pts.x[p]);
               }
             max_rate = std::max(max_rate, std::abs(pts.slip_rate[p]));
-            moment += simulator.material().mu() * pts.slip[p] * pts.weight[p];
+            moment += view.material().mu() * pts.slip[p] * pts.weight[p];
           }
-      const MPI_Comm comm = simulator.communicator();
+      const MPI_Comm comm = view.communicator();
       front[0]            = Utilities::MPI::min(front[0], comm);
       front[1]            = Utilities::MPI::max(front[1], comm);
       max_rate            = Utilities::MPI::max(max_rate, comm);
@@ -161,75 +222,75 @@ namespace fracas::postprocess
     }
 
     void
-    finalize(const Simulator &simulator) override
+    finalize(const View &view) override
     {
-      flush(simulator);
-      const auto         &pts = simulator.fault_law()->points();
-      constexpr unsigned  width = 10;
+      flush(view);
+      const auto &pts = *points;
+      const auto &law = FaultPoints::law(view);
+      // rupture_time.csv and final_slip.csv, and point_state.csv: x and every
+      // per-point field of the law, sorted by x.
+      std::vector<std::string> names = {"time_peak_strength", "time_slip_rate"};
+      std::vector<const std::vector<double> *> columns;
+      for (const std::string &name : law.field_names())
+        if (name != "time_peak_strength" && name != "time_slip_rate")
+          names.push_back(name);
+      for (const std::string &name : names)
+        columns.push_back(law.field(name));
+      const std::size_t   width = 1 + columns.size();
       std::vector<double> rows;
       for (std::size_t p = 0; p < pts.x.size(); ++p)
         if (pts.reported[p])
-          rows.insert(rows.end(),
-                      {pts.x[p],
-                       pts.time_peak[p],
-                       pts.time_rate[p],
-                       pts.slip[p],
-                       pts.normal[p],
-                       pts.shear[p],
-                       pts.dissipated[p],
-                       pts.slip_path[p],
-                       pts.normal_slip_integral[p],
-                       pts.normal_weakening_integral[p]});
-      const auto all =
-        Utilities::MPI::gather(simulator.communicator(), rows, 0);
+          {
+            rows.push_back(pts.x[p]);
+            for (const auto *c : columns)
+              rows.push_back((*c)[p]);
+          }
+      const auto all = Utilities::MPI::gather(view.communicator(), rows, 0);
       if (rank != 0)
         return;
-      std::vector<std::array<double, width>> sorted;
+      std::vector<std::vector<double>> sorted;
       for (const auto &part : all)
         for (std::size_t k = 0; k + width <= part.size(); k += width)
-          {
-            sorted.emplace_back();
-            std::copy(part.begin() + k,
-                      part.begin() + k + width,
-                      sorted.back().begin());
-          }
+          sorted.emplace_back(part.begin() + k, part.begin() + k + width);
       std::sort(sorted.begin(), sorted.end());
+      const auto column = [&](const std::string &name) {
+        return 1 + std::size_t(std::find(names.begin(), names.end(), name) -
+                               names.begin());
+      };
       std::ofstream times(dir + "/rupture_time.csv"),
         slip(dir + "/final_slip.csv"), state(dir + "/point_state.csv");
       times << "x,t_peak_strength,t_slip_rate\n" << std::setprecision(10);
       slip << "x,slip\n" << std::setprecision(10);
-      state << "x,slip,normal_traction,shear_traction,dissipated,slip_path,"
-               "normal_slip_integral,normal_weakening_integral\n"
-            << std::setprecision(10);
+      state << "x" << std::setprecision(10);
+      for (const std::string &name : names)
+        state << "," << name;
+      state << "\n";
       for (const auto &r : sorted)
         {
           times << r[0] << "," << r[1] << "," << r[2] << "\n";
-          slip << r[0] << "," << r[3] << "\n";
-          state << r[0] << "," << r[3];
-          for (unsigned int c = 4; c < width; ++c)
-            state << "," << r[c];
-          state << "\n";
+          slip << r[0] << "," << r[column("slip")] << "\n";
+          for (std::size_t c = 0; c < width; ++c)
+            state << r[c] << (c + 1 < width ? "," : "\n");
         }
     }
 
   private:
     /// Gathers the buffered rows on rank 0 and appends them.
     void
-    flush(const Simulator &simulator)
+    flush(const View &view)
     {
-      append(simulator, buffer, 6, "/receivers.csv");
+      append(view, buffer, 6, "/receivers.csv");
       if (field_interval > 0)
-        append(simulator, field, 3, "/slip_rate_xt.csv");
+        append(view, field, 3, "/slip_rate_xt.csv");
     }
 
     void
-    append(const Simulator     &simulator,
+    append(const View          &view,
            std::vector<double> &rows,
            const unsigned int   width,
            const std::string   &name)
     {
-      const auto all =
-        Utilities::MPI::gather(simulator.communicator(), rows, 0);
+      const auto all = Utilities::MPI::gather(view.communicator(), rows, 0);
       rows.clear();
       if (rank != 0)
         return;
@@ -261,7 +322,7 @@ namespace fracas::postprocess
      * lowest rank).
      */
     static Receiver
-    locate(const interfaces::FaultPoints &pts, const double x, const MPI_Comm comm)
+    locate(const FaultPoints &pts, const double x, const MPI_Comm comm)
     {
       int left = -1, right = -1, nearest = -1;
       for (std::size_t p = 0; p < pts.x.size(); ++p)
@@ -271,7 +332,8 @@ namespace fracas::postprocess
               left = p;
             if (pts.x[p] >= x && (right < 0 || pts.x[p] < pts.x[right]))
               right = p;
-            if (nearest < 0 || std::abs(pts.x[p] - x) < std::abs(pts.x[nearest] - x))
+            if (nearest < 0 ||
+                std::abs(pts.x[p] - x) < std::abs(pts.x[nearest] - x))
               nearest = p;
           }
       Receiver mine;
@@ -279,8 +341,9 @@ namespace fracas::postprocess
       if (left >= 0 && right >= 0)
         {
           const double width = pts.x[right] - pts.x[left];
-          mine               = {left, right, width > 0 ? (x - pts.x[left]) / width : 0.0};
-          badness            = 0.5 * width; // any bracket beats a nearest point further than it
+          mine = {left, right, width > 0 ? (x - pts.x[left]) / width : 0.0};
+          badness =
+            0.5 * width; // any bracket beats a nearest point further than it
         }
       else if (nearest >= 0)
         {
@@ -296,10 +359,11 @@ namespace fracas::postprocess
       return global.rank == local.rank ? mine : Receiver();
     }
 
-    std::vector<Receiver> mine;
-    std::vector<double> buffer, field;
-    std::string         dir;
-    unsigned int        rank = 0;
+    std::vector<Receiver>        mine;
+    std::unique_ptr<FaultPoints> points;
+    std::vector<double>          buffer, field;
+    std::string                  dir;
+    unsigned int                 rank = 0;
   };
 
   FRACAS_REGISTER_POSTPROCESSOR(
@@ -308,9 +372,9 @@ namespace fracas::postprocess
     "The main fault: fault/receivers.csv (t,x,slip,slip_rate,shear_traction,"
     "normal_traction), fault/slip_rate_xt.csv, fault/rupture_time.csv "
     "(x,t_peak_strength,t_slip_rate), fault/final_slip.csv, fault/point_state.csv "
-    "(x,slip,normal_traction,shear_traction [Pa], dissipated: the work of the total "
-    "traction on the jump [J/m^2], slip_path [m], normal_slip_integral int |sigma_n| ds [Pa m], "
-    "normal_weakening_integral int |sigma_n| min(s, D_c) ds [Pa m^2], at the end, per "
-    "integration point); statistics columns "
+    "(x and every per-point field of the fault law at the end, SI units; with the "
+    "energy postprocessor also dissipated: the work of the total traction on the jump "
+    "[J/m^2], frictional_work, heat [J/m^2], normal_slip_integral int |sigma_n| ds [Pa m], "
+    "normal_weakening_integral int |sigma_n| min(s, D_c) ds [Pa m^2]); statistics columns "
     "rupture_front_left/right [m], max_slip_rate [m/s], seismic_moment [N].")
 } // namespace fracas::postprocess

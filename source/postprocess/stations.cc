@@ -6,7 +6,6 @@
 #include <fracas/base/mpi_tools.h>
 #include <fracas/base/parameters.h>
 #include <fracas/postprocess/interface.h>
-#include <fracas/simulator.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -70,18 +69,17 @@ namespace fracas::postprocess
     }
 
     void
-    initialize(const Simulator &simulator) override
+    initialize(const View &view) override
     {
-      const MPI_Comm comm = simulator.communicator();
+      const MPI_Comm comm = view.communicator();
       for (auto &point : points)
         for (double &coordinate : point)
-          coordinate *= simulator.length_unit();
+          coordinate *= view.length_unit();
       for (std::size_t s = 0; s < points.size(); ++s)
         {
           core::PointSource   locator; // reuses the barycentric search
-          const std::uint64_t mine = locator.locate(simulator.offline_data(),
-                                                    points[s][0],
-                                                    points[s][1]);
+          const std::uint64_t mine =
+            locator.locate(view.offline_data(), points[s][0], points[s][1]);
           const std::uint64_t best = min_over_ranks(mine, comm);
           require(best != std::numeric_limits<std::uint64_t>::max(),
                   "Postprocessors/stations/Points: station " +
@@ -94,34 +92,34 @@ namespace fracas::postprocess
                locator.cell,
                {locator.weight[0], locator.weight[1], locator.weight[2]}});
         }
-      file_name = simulator.output_directory() + "/stations/stations.csv";
+      file_name = view.output_directory() + "/stations/stations.csv";
       if (Utilities::MPI::this_mpi_process(comm) == 0)
         {
-          std::filesystem::create_directories(simulator.output_directory() +
+          std::filesystem::create_directories(view.output_directory() +
                                               "/stations");
           std::ofstream(file_name) << "t,station,x,y,ux,uy,vx,vy\n";
         }
-      record(simulator);
+      record(view);
     }
 
     void
-    after_step(const Simulator &simulator) override
+    after_step(const View &view) override
     {
-      if (simulator.step_number() % every == 0)
-        record(simulator);
+      if (view.step_number() % every == 0)
+        record(view);
     }
 
     std::string
-    execute(const Simulator &simulator, Statistics &) override
+    execute(const View &view, Statistics &) override
     {
-      flush(simulator);
+      flush(view);
       return "";
     }
 
     void
-    finalize(const Simulator &simulator) override
+    finalize(const View &view) override
     {
-      flush(simulator);
+      flush(view);
     }
 
   private:
@@ -133,14 +131,14 @@ namespace fracas::postprocess
     };
 
     void
-    record(const Simulator &simulator)
+    record(const View &view)
     {
-      const auto &u = simulator.integrator().displacement();
+      const auto &u = view.integrator().displacement();
       for (const Located &l : local)
         {
           double v[6];
-          simulator.integrator().cell_velocity(l.cell, v);
-          std::vector<double> row = {simulator.time(),
+          view.integrator().cell_velocity(l.cell, v);
+          std::vector<double> row = {view.time(),
                                      double(l.station),
                                      points[l.station][0],
                                      points[l.station][1],
@@ -162,12 +160,11 @@ namespace fracas::postprocess
     /// Gathers the buffered rows on rank 0 and appends them, by time and
     /// station.
     void
-    flush(const Simulator &simulator)
+    flush(const View &view)
     {
-      const auto all =
-        Utilities::MPI::gather(simulator.communicator(), buffer, 0);
+      const auto all = Utilities::MPI::gather(view.communicator(), buffer, 0);
       buffer.clear();
-      if (Utilities::MPI::this_mpi_process(simulator.communicator()) != 0)
+      if (Utilities::MPI::this_mpi_process(view.communicator()) != 0)
         return;
       std::vector<std::vector<double>> rows;
       for (const auto &part : all)

@@ -2,7 +2,6 @@
 
 #include <fracas/postprocess/visualization.h>
 #include <fracas/postprocess/vtu_writer.h>
-#include <fracas/simulator.h>
 
 #include <filesystem>
 #include <iomanip>
@@ -29,12 +28,11 @@ namespace fracas::postprocess
   }
 
   void
-  Visualization::initialize(const Simulator &simulator)
+  Visualization::initialize(const View &view)
   {
-    if (Utilities::MPI::this_mpi_process(simulator.communicator()) == 0)
-      std::filesystem::create_directories(simulator.output_directory() +
-                                          "/vtu");
-    MPI_Barrier(simulator.communicator());
+    if (Utilities::MPI::this_mpi_process(view.communicator()) == 0)
+      std::filesystem::create_directories(view.output_directory() + "/vtu");
+    MPI_Barrier(view.communicator());
   }
 
   namespace
@@ -49,31 +47,30 @@ namespace fracas::postprocess
   } // namespace
 
   std::string
-  Visualization::execute(const Simulator &simulator, Statistics &statistics)
+  Visualization::execute(const View &view, Statistics &statistics)
   {
     (void)statistics;
     if (n_calls++ % every_n_outputs != 0)
       return "";
 
-    const core::Cells &cells   = simulator.offline_data().cells;
+    const core::Cells &cells   = view.offline_data().cells;
     const std::size_t  n_cells = cells.n_owned;
-    const MPI_Comm     comm    = simulator.communicator();
+    const MPI_Comm     comm    = view.communicator();
     const unsigned int rank    = Utilities::MPI::this_mpi_process(comm);
-    const auto        &u       = simulator.integrator().displacement();
+    const auto        &u       = view.integrator().displacement();
 
     VtuPiece piece(cells.coordinates, n_cells);
     piece.add_point_vector("displacement", u.data());
-    piece.add_point_vector("velocity",
-                           simulator.integrator().velocity().data());
+    piece.add_point_vector("velocity", view.integrator().velocity().data());
     std::vector<float> stress[3] = {std::vector<float>(n_cells),
                                     std::vector<float>(n_cells),
                                     std::vector<float>(n_cells)};
     for (std::uint32_t c = 0; c < n_cells; ++c)
       {
         double sigma[3];
-        simulator.elastic_operator().cell_stress(&u[core::dofs_per_cell * c],
-                                                 c,
-                                                 sigma);
+        view.elastic_operator().cell_stress(&u[core::dofs_per_cell * c],
+                                            c,
+                                            sigma);
         for (unsigned int k = 0; k < 3; ++k)
           stress[k][c] = static_cast<float>(sigma[k]);
       }
@@ -85,17 +82,16 @@ namespace fracas::postprocess
                                              static_cast<float>(rank)));
 
     const std::string base = numbered("solution", counter);
-    const std::string dir  = simulator.output_directory() + "/vtu/";
-    piece.write(dir + base + "." + std::to_string(rank) + ".vtu",
-                simulator.time());
+    const std::string dir  = view.output_directory() + "/vtu/";
+    piece.write(dir + base + "." + std::to_string(rank) + ".vtu", view.time());
     if (rank == 0)
       {
         std::vector<std::string> pieces;
         for (unsigned int r = 0; r < Utilities::MPI::n_mpi_processes(comm); ++r)
           pieces.push_back(base + "." + std::to_string(r) + ".vtu");
         write_pvtu(dir + base + ".pvtu", pieces, piece);
-        records.emplace_back(simulator.time(), "vtu/" + base + ".pvtu");
-        write_pvd(simulator.output_directory() + "/solution.pvd", records);
+        records.emplace_back(view.time(), "vtu/" + base + ".pvtu");
+        write_pvd(view.output_directory() + "/solution.pvd", records);
       }
     ++counter;
     return "wrote vtu/" + base + ".pvtu";

@@ -3,9 +3,18 @@
 
 namespace fracas::core
 {
+  /// Where the integration points of an edge sit.
+  enum class PointPlacement
+  {
+    gauss, ///< 2-point Gauss (or the midpoint for 1 point)
+    nodes  ///< the edge's two end nodes (2-point Lobatto: nodal quadrature)
+  };
+
   /**
    * Integration points on an edge, at positions s in [0, 1] from end a with
-   * weights summing to 1: the midpoint (1 point) or 2-point Gauss.
+   * weights summing to 1: the midpoint (1 point), 2-point Gauss, or the two
+   * end nodes (Lobatto; each point then acts on one node pair only, as the
+   * split-node fault of spectral-element and finite-difference codes).
    */
   struct EdgeQuadrature
   {
@@ -14,13 +23,20 @@ namespace fracas::core
                          0.5 + 0.5 / 1.7320508075688772};
     double       w[2] = {0.5, 0.5};
 
-    explicit EdgeQuadrature(const unsigned int points_per_edge = 2)
+    explicit EdgeQuadrature(
+      const unsigned int   points_per_edge = 2,
+      const PointPlacement placement       = PointPlacement::gauss)
       : n(points_per_edge)
     {
       if (n == 1)
         {
           s[0] = 0.5;
           w[0] = 1.0;
+        }
+      else if (placement == PointPlacement::nodes)
+        {
+          s[0] = 0.0;
+          s[1] = 1.0;
         }
     }
   };

@@ -18,10 +18,11 @@ namespace fracas::core
   class ElasticOperator
   {
   public:
-    /// @p damping_fraction: eta / eta_crit (0: no damping, and no cost).
-    ElasticOperator(const OfflineData &data,
-                    const Material    &material,
-                    double             damping_fraction);
+    /// @p damping_fraction: eta / eta_crit per owned cell (empty or all 0: no
+    /// damping, and no cost).
+    ElasticOperator(const OfflineData         &data,
+                    const Material            &material,
+                    const std::vector<double> &damping_fraction);
 
     /**
      * The fused leapfrog pass over the cells [begin, end): for each cell,
@@ -29,7 +30,9 @@ namespace fracas::core
      * for the damping, the new v (the mid-step velocity). One read and one
      * write of u, v, f per cell and step. Returns the energy the damping
      * dissipated over the step, dt A eta eps_dot : eps_dot, if @p account
-     * is set (else 0). With dt = 0 it only computes the forces.
+     * is set (else 0). With dt = 0 it only computes the forces. If @p stress
+     * is given, each cell's elastic stress at the new u is stored there (3 per
+     * cell), for the interface laws that need it.
      */
     double
     advance_cells(std::uint32_t begin,
@@ -39,7 +42,16 @@ namespace fracas::core
                   double       *u,
                   double       *v,
                   double       *f,
-                  bool          account) const;
+                  bool          account,
+                  double       *stress = nullptr) const;
+
+    /// The elastic stress of cells [begin, end) (ghosts, after their
+    /// exchange) into @p stress, 3 per cell.
+    void
+    compute_stress(std::uint32_t begin,
+                   std::uint32_t end,
+                   const double *u,
+                   double       *stress) const;
 
     /// Stress (xx, yy, xy) of cell c from its 6 displacements u_cell [Pa].
     void
@@ -76,7 +88,7 @@ namespace fracas::core
     }
 
   private:
-    template <bool damped, bool account>
+    template <bool damped, bool account, bool store_stress>
     double
     cell_loop(std::uint32_t begin,
               std::uint32_t end,
@@ -84,7 +96,8 @@ namespace fracas::core
               const double *inverse_mass,
               double       *u,
               double       *v,
-              double       *f) const;
+              double       *f,
+              double       *stress) const;
 
     const OfflineData &data;
     double             density, lambda, mu;

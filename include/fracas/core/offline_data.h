@@ -40,23 +40,40 @@ namespace fracas::core
     }
   };
 
-  /// What an interface is; interfaces of one kind are contiguous (see
-  /// Interfaces::begin).
-  enum class InterfaceKind : std::uint8_t
+  /**
+   * The mechanical class of an interface, decided at set-up from the mesh
+   * tags and the .prm (InterfaceSystem::classify): the main fault, a
+   * breakable (cohesive) off-fault edge, or glue (an intact interface that
+   * never breaks). Interfaces of one class are contiguous (see
+   * Interfaces::begin) and one law handles each class.
+   */
+  enum class InterfaceClass : std::uint8_t
   {
-    fault          = 0, ///< the main fault
-    energy_surface = 1, ///< an edge of S_0 (an intact interface that the energy
-                        ///< budget watches)
-    plain   = 2,        ///< every other interior edge
-    n_kinds = 3
+    fault     = 0,
+    breakable = 1,
+    glue      = 2,
+    n_classes = 3
   };
 
+  constexpr unsigned int n_interface_classes =
+    static_cast<unsigned>(InterfaceClass::n_classes);
+
+  /// The name of a class, as printed and used in the .prm.
+  inline const char *
+  class_name(const InterfaceClass c)
+  {
+    return c == InterfaceClass::fault     ? "fault" :
+           c == InterfaceClass::breakable ? "breakable" :
+                                            "glue";
+  }
+
   /**
-   * Interior edges with at least one cell on this rank, sorted by kind.
+   * Interior edges with at least one cell on this rank, sorted by class.
    * Minus is the cell of lower global index, so both ranks that see a
    * partition-boundary edge orient it alike and compute it alike. End a, end b
    * are the edge's two vertices; nodes[4 i + k] are the local nodes of
-   * (a, b) in minus (k = 0, 1) and in plus (k = 2, 3).
+   * (a, b) in minus (k = 0, 1) and in plus (k = 2, 3). The tangent of an
+   * interface is t = (n_y, -n_x) (along +x on a fault at y = 0).
    */
   struct Interfaces
   {
@@ -67,9 +84,13 @@ namespace fracas::core
     std::vector<double> size;   ///< smaller of the two cells' sizes [m]
     std::vector<std::uint8_t>
       owned; ///< bit 0: minus is owned here, bit 1: plus is owned here
-    /// Interfaces of kind k are [begin[k], begin[k+1]).
-    std::array<std::uint32_t, static_cast<unsigned>(InterfaceKind::n_kinds) + 1>
-      begin{};
+    /// Interfaces of class k are [begin[k], begin[k+1]).
+    std::array<std::uint32_t, n_interface_classes + 1> begin{};
+    /// The interfaces on the energy surface S_0 (any class), ascending.
+    std::vector<std::uint32_t> energy_surface;
+    /// The interfaces tagged as the fault in the mesh (class fault, or glue
+    /// when no fault law is chosen), ascending.
+    std::vector<std::uint32_t> fault_edges;
 
     std::size_t
     n() const
@@ -78,10 +99,32 @@ namespace fracas::core
     }
 
     std::uint32_t
-    n_of_kind(InterfaceKind kind) const
+    n_of_class(InterfaceClass c) const
     {
-      const auto k = static_cast<unsigned>(kind);
+      const auto k = static_cast<unsigned>(c);
       return begin[k + 1] - begin[k];
+    }
+  };
+
+  /**
+   * The integration points of one class's interfaces, n_per_interface each
+   * at the same edge positions s (from end a) and weights w (summing to 1):
+   * point q of the class's k-th interface is k * n_per_interface + q.
+   * Gauss points, or the edge's end nodes (Lobatto: the "traction at split
+   * nodes" of SEM and FD rupture codes).
+   */
+  struct PointGeometry
+  {
+    unsigned int        n_per_interface = 0;
+    double              s[2]            = {0, 0};
+    double              w[2]            = {0, 0};
+    std::vector<double> x, y;   ///< position [m]
+    std::vector<double> weight; ///< w_q times the edge length [m]
+
+    std::size_t
+    n() const
+    {
+      return weight.size();
     }
   };
 
@@ -120,6 +163,8 @@ namespace fracas::core
     Interfaces    interfaces;
     BoundaryEdges boundary;
     GhostPlan     ghosts;
+    /// Per class, the points of its point law (empty for the glue).
+    std::array<PointGeometry, n_interface_classes> points;
 
     /// Bytes held by the arrays (capacity), for the memory figures.
     std::size_t
@@ -128,13 +173,17 @@ namespace fracas::core
       const auto bytes = [](const auto &v) {
         return v.capacity() * sizeof(v[0]);
       };
+      std::size_t point_bytes = 0;
+      for (const auto &p : points)
+        point_bytes += bytes(p.x) + bytes(p.y) + bytes(p.weight);
       return bytes(cells.global_index) + bytes(cells.area) +
              bytes(cells.gradient) + bytes(cells.coordinates) +
              bytes(cells.size) + bytes(interfaces.cell_minus) +
              bytes(interfaces.cell_plus) + bytes(interfaces.nodes) +
              bytes(interfaces.normal) + bytes(interfaces.length) +
              bytes(interfaces.size) + bytes(interfaces.owned) +
-             bytes(boundary.cell) + bytes(boundary.nodes) +
+             bytes(interfaces.energy_surface) + bytes(interfaces.fault_edges) +
+             point_bytes + bytes(boundary.cell) + bytes(boundary.nodes) +
              bytes(boundary.normal) + bytes(boundary.length) +
              bytes(boundary.boundary_id);
     }

@@ -2,16 +2,35 @@
 #define fracas_core_time_integrator_h
 
 #include <fracas/core/boundary_conditions.h>
+#include <fracas/core/couplings.h>
 #include <fracas/core/elastic_operator.h>
 #include <fracas/core/ghost_exchange.h>
 #include <fracas/core/offline_data.h>
 #include <fracas/core/point_source.h>
-#include <fracas/interfaces/interface_law.h>
+
+#include <mpi.h>
 
 #include <vector>
 
 namespace fracas::core
 {
+  /// The Time section: how long, and how the step is chosen.
+  struct TimeParameters
+  {
+    double        end_time       = 1;   ///< [s]
+    double        cfl_number     = 0.9; ///< fraction of the stable step
+    double        user_time_step = 0;   ///< [s]; 0: CFL number * stable step
+    unsigned long max_steps      = 0;   ///< 0: no limit
+  };
+
+  /// How the time step came about: omega_max^2 <= cells + couplings.
+  struct StableStep
+  {
+    double stable_dt = 0, dt = 0;
+    double element_bound = 0, coupling_bound = 0; ///< [1/s^2]
+    double damping_ratio = 0;                     ///< xi [-]
+  };
+
   /// Energies that left the mechanical system, accumulated over the steps
   /// [J/m].
   struct EnergyAccount
@@ -36,13 +55,53 @@ namespace fracas::core
   class TimeIntegrator
   {
   public:
-    TimeIntegrator(const OfflineData                             &data,
-                   const ElasticOperator                         &op,
-                   const std::vector<interfaces::InterfaceLaw *> &laws,
-                   const BoundaryConditions                      &boundary,
-                   const PointSource                             &source,
-                   GhostExchange                                 &exchange,
-                   double                                         density);
+    TimeIntegrator(const OfflineData        &data,
+                   const ElasticOperator    &op,
+                   const Couplings          &couplings,
+                   const BoundaryConditions &boundary,
+                   const PointSource        &source,
+                   GhostExchange            &exchange,
+                   double                    density,
+                   const TimeParameters     &parameters);
+
+    /**
+     * The stable step: omega_max^2 is bounded by the largest element
+     * eigenvalue (the cells' blocks are disjoint) plus a Gershgorin bound of
+     * the interface and boundary springs, reduced for explicit damping,
+     * dt <= 2 / omega (sqrt(1 + xi^2) - xi). Sets dt (CFL number times it, or
+     * the user's step, refused with InputError above it).
+     */
+    StableStep
+    setup_time_step(MPI_Comm communicator);
+
+    double
+    time() const
+    {
+      return current_time;
+    }
+    unsigned long
+    step_number() const
+    {
+      return current_step;
+    }
+    double
+    time_step() const
+    {
+      return dt;
+    }
+    double
+    stable_time_step() const
+    {
+      return stable.stable_dt;
+    }
+    const TimeParameters &
+    parameters() const
+    {
+      return time_parameters;
+    }
+    /// End time reached or the step limit.
+    bool
+    finished() const;
 
     /// Sum the dissipated, absorbed and source energies (else they cost
     /// nothing).
@@ -72,13 +131,13 @@ namespace fracas::core
       return v;
     }
 
-    /// Computes F_0 and starts the leapfrog: v_{-1/2} from v_0.
+    /// Computes F_0 at t = 0 and starts the leapfrog: v_{-1/2} from v_0.
     void
-    initialize(double time, double dt);
+    initialize();
 
-    /// Advances from @p time to time + dt (dt fixed since initialize()).
+    /// Advances by one step, from t_n to t_n + dt.
     void
-    step(double time, double dt);
+    step();
 
     /// The velocity at the current step, v_n (owned cells; computed when
     /// asked).
@@ -104,9 +163,18 @@ namespace fracas::core
     double
     kinetic_energy() const;
 
-    /// Work of the interface laws' non-elastic forces on the cells so far [J/m].
+    /// Work of the interface laws' non-elastic forces on the cells so far
+    /// [J/m].
     double
     interface_work() const;
+
+    /// Each cell's elastic stress at u_n (3 per cell, ghosts included), if
+    /// the couplings read it; else empty.
+    const std::vector<double> &
+    cell_stress() const
+    {
+      return stress;
+    }
 
     /// Energy stored in the interfaces (each once over the ranks) and the
     /// boundary springs [J/m].
@@ -129,19 +197,25 @@ namespace fracas::core
     dashpot_work(const std::vector<double> &a,
                  const std::vector<double> &b) const;
 
-    const OfflineData                      &data;
-    const ElasticOperator                  &op;
-    std::vector<interfaces::InterfaceLaw *> laws;
-    const BoundaryConditions               &boundary;
-    const PointSource                      &source;
-    GhostExchange                          &exchange;
-    std::vector<double>                     mass, inverse_mass;
-    std::vector<double>                     u, v, f; ///< u_n, v_{n-1/2}, F_n
-    double                                  half_step  = 0;
-    bool                                    accounting = false;
-    EnergyAccount                           account;
-    std::vector<double>
-      dashpot_v_now; ///< v_n at the dashpot nodes (accounting)
+    const OfflineData        &data;
+    const ElasticOperator    &op;
+    const Couplings          &couplings;
+    const BoundaryConditions &boundary;
+    const PointSource        &source;
+    GhostExchange            &exchange;
+    TimeParameters            time_parameters;
+    StableStep                stable;
+    double                    dt           = 0;
+    double                    current_time = 0;
+    unsigned long             current_step = 0;
+    std::vector<double>       mass, inverse_mass;
+    std::vector<double>       u, v, f; ///< u_n, v_{n-1/2}, F_n
+    std::vector<double>       stress;  ///< elastic stress at u_n, if asked for
+    double                    half_step  = 0;
+    bool                      accounting = false;
+    EnergyAccount             account;
+    std::vector<double>       dashpot_v_now,
+      dashpot_v_next; ///< v_n, v_n+1 at the dashpot nodes (accounting)
     mutable std::vector<double> v_now;
     mutable bool                v_now_valid = false;
   };

@@ -7,6 +7,7 @@
 #include <fracas/core/material.h>
 
 #include <array>
+#include <memory>
 #include <ostream>
 
 namespace fracas::initial_stress
@@ -52,6 +53,17 @@ namespace fracas::initial_stress
   };
 
   using Registry = PluginRegistry<Interface>;
+
+  /// Declares the Initial stress section (Model and each model's
+  /// subsection).
+  void
+  declare_parameters(dealii::ParameterHandler &prm);
+
+  /// Reads the Initial stress section: the chosen model, parsed and
+  /// initialized with the medium.
+  std::unique_ptr<Interface>
+  parse_parameters(dealii::ParameterHandler &prm,
+                   const core::Material     &material);
 } // namespace fracas::initial_stress
 
 #define FRACAS_REGISTER_INITIAL_STRESS(Class, name, description) \

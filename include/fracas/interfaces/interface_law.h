@@ -1,12 +1,16 @@
 #ifndef fracas_interfaces_interface_law_h
 #define fracas_interfaces_interface_law_h
 
+#include <fracas/base/plugin_registry.h>
+#include <fracas/core/couplings.h>
+#include <fracas/core/edge_quadrature.h>
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
 
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace dealii
@@ -16,11 +20,17 @@ namespace dealii
 
 namespace fracas::interfaces
 {
-  /// A contiguous range of interfaces (one kind) that one law handles.
+  /// A contiguous range of interfaces (one class) that one law handles.
   struct Batch
   {
     std::uint32_t begin = 0;
     std::uint32_t end   = 0;
+
+    std::uint32_t
+    size() const
+    {
+      return end - begin;
+    }
   };
 
   /// What every law knows after initialize().
@@ -28,18 +38,31 @@ namespace fracas::interfaces
   {
     const core::OfflineData *data = nullptr;
     core::Material           material;
-    unsigned int             points_per_edge = 2;
+    core::InterfaceClass     interface_class = core::InterfaceClass::glue;
+    /// Points per edge and their placement (the glue law uses Gauss points).
+    core::EdgeQuadrature quadrature;
     /// sigma0 (xx, yy, xy) [Pa]
     std::array<double, 3> initial_stress = {{0, 0, 0}};
-    Batch                 batch;
+    /// R_0 of the initial-stress model [m], 0 if it defines none.
+    double process_zone_size = 0;
+    Batch  batch;
+  };
+
+  using core::ForceInput;
+
+  /// An energy a law accounts, summed over this rank's points [J/m].
+  struct EnergyTerm
+  {
+    std::string name;
+    double      value = 0;
   };
 
   /**
    * An interface law: the traction between the two cells of every interface
    * of its batch, as forces on the cells' nodes. One virtual call per batch
-   * and step (add_forces); the per-interface work is a kernel on the two
-   * cells' 6-value blocks, so the stable-time-step bound can probe its
-   * stiffness (stiffness_row_sums).
+   * and step (add_forces); the per-interface work is inlined in the law's
+   * own loop. Laws of the fault and breakable classes are point laws (see
+   * point_law.h): one loop, a point function per law.
    *
    * Sign conventions: jump = u_plus - u_minus, n from minus to plus; the
    * solution is the change from the initial state, so a law that needs the
@@ -63,10 +86,24 @@ namespace fracas::interfaces
       setup = setup_;
     }
 
-    /// Adds the interface forces of the batch at displacement u (6 per cell,
-    /// ghosts included).
+    /// Adds the interface forces of the batch.
     virtual void
-    add_forces(const double *u, double *force, double time) = 0;
+    add_forces(const ForceInput &input, double *force) = 0;
+
+    /// True if add_forces() reads ForceInput::cell_stress.
+    virtual bool
+    needs_cell_stress() const
+    {
+      return false;
+    }
+
+    /// Accumulate the energy terms (else they cost nothing). Called before
+    /// the first add_forces().
+    virtual void
+    set_accounting(const bool on)
+    {
+      accounting = on;
+    }
 
     /**
      * The energy stored in the interfaces of the batch whose minus cell is
@@ -76,6 +113,26 @@ namespace fracas::interfaces
     stored_energy(const double *u) const = 0;
 
     /**
+     * Work done on the cells by forces that do not derive from a stored
+     * energy (friction, cohesion), summed over the steps with the leapfrog
+     * energy identity, each point once over the ranks [J/m]. 0 for elastic
+     * laws; needs accounting.
+     */
+    virtual double
+    work_on_bulk() const
+    {
+      return 0;
+    }
+
+    /// The named energies of the law (dissipated by mechanism), with
+    /// accounting on, each point once over the ranks [J/m].
+    virtual std::vector<EnergyTerm>
+    energy_terms() const
+    {
+      return {};
+    }
+
+    /**
      * For a Gershgorin bound of omega_max^2: adds, for every dof (6 per
      * cell), sum_j |K_ij| / sqrt(m_i m_j) of the law's (initial) stiffness;
      * @p mass is the nodal mass per cell.
@@ -83,17 +140,6 @@ namespace fracas::interfaces
     virtual void
     add_stiffness_row_sums(const std::vector<double> &mass,
                            std::vector<double>       &row_sums) const = 0;
-
-    /**
-     * Work done on the cells by forces that do not derive from a stored
-     * energy (friction), summed over the steps with the leapfrog energy
-     * identity, each point once over the ranks [J/m]. 0 for elastic laws.
-     */
-    virtual double
-    work_on_bulk() const
-    {
-      return 0;
-    }
 
     /**
      * Bytes that add_forces() reads or writes per step in the law's own
@@ -109,7 +155,8 @@ namespace fracas::interfaces
 
     /**
      * The change of traction (x, y) that the plus side exerts on the minus
-     * side at integration point q of interface i [Pa].
+     * side at integration point q of interface i [Pa] (not per step: for
+     * output and budgets).
      */
     virtual void
     traction_change(std::uint32_t i,
@@ -132,33 +179,49 @@ namespace fracas::interfaces
       t[1] += s[2] * nx + s[1] * ny;
     }
 
+    /// Names of the per-point fields (point laws), for output by name.
+    virtual std::vector<std::string>
+    field_names() const
+    {
+      return {};
+    }
+
+    /// A per-point field by name (one value per point of the class's
+    /// PointGeometry), or nullptr if the law has none of that name (or it
+    /// exists only with accounting, which is off).
+    virtual const std::vector<double> *
+    field(const std::string &name) const
+    {
+      (void)name;
+      return nullptr;
+    }
+
+    const Setup &
+    setup_data() const
+    {
+      return setup;
+    }
+
   protected:
     Setup setup;
+    bool  accounting = false;
   };
 
-  /**
-   * Per-point history of the laws that have one (friction, cohesion): the
-   * jump in the edge's frame, the largest opening and slip reached, damage,
-   * and the energy dissipated there, as structure of arrays over the points
-   * of a batch (points_per_edge per interface). The linear couplings of
-   * intact interfaces keep none: an interface that cannot break has no
-   * history to carry.
-   */
-  struct PointState
-  {
-    std::vector<double> opening, slip; ///< normal and tangential jump [m]
-    std::vector<double> max_opening, max_slip; ///< history [m]
-    std::vector<double> damage;                ///< D in [0, 1]
-    std::vector<double> dissipated; ///< energy dissipated at the point [J/m]
+  /// The law of the intact interfaces that never break (class glue).
+  class GlueLaw : public InterfaceLaw
+  {};
 
-    void
-    resize(const std::size_t n_points)
-    {
-      for (auto *v :
-           {&opening, &slip, &max_opening, &max_slip, &damage, &dissipated})
-        v->assign(n_points, 0.0);
-    }
-  };
+  /// The law of the main fault's interfaces (class fault).
+  class FaultLaw : public InterfaceLaw
+  {};
+
+  /// The law of the off-fault breakable interfaces (class breakable).
+  class BreakableLaw : public InterfaceLaw
+  {};
+
+  using GlueLawRegistry      = PluginRegistry<GlueLaw>;
+  using FaultLawRegistry     = PluginRegistry<FaultLaw>;
+  using BreakableLawRegistry = PluginRegistry<BreakableLaw>;
 
   /**
    * Adds sum_j |K_ij| / sqrt(m_i m_j) over the interfaces of @p batch, with
@@ -190,26 +253,22 @@ namespace fracas::interfaces
           }
       }
   }
-
-  /// Runs kernel(i, u_minus, u_plus, f_minus, f_plus) over the batch on the
-  /// global arrays.
-  template <typename Kernel>
-  void
-  for_each_interface(const core::OfflineData &data,
-                     const Batch             &batch,
-                     const double            *u,
-                     double                  *force,
-                     const Kernel            &kernel)
-  {
-    const std::uint32_t *minus = data.interfaces.cell_minus.data();
-    const std::uint32_t *plus  = data.interfaces.cell_plus.data();
-    for (std::uint32_t i = batch.begin; i < batch.end; ++i)
-      {
-        const std::size_t m = 6 * std::size_t(minus[i]),
-                          p = 6 * std::size_t(plus[i]);
-        kernel(i, u + m, u + p, force + m, force + p);
-      }
-  }
 } // namespace fracas::interfaces
+
+#define FRACAS_REGISTER_GLUE_LAW(Class, name, description) \
+  FRACAS_REGISTER_PLUGIN(::fracas::interfaces::GlueLaw,    \
+                         Class,                            \
+                         name,                             \
+                         description)
+#define FRACAS_REGISTER_FAULT_LAW(Class, name, description) \
+  FRACAS_REGISTER_PLUGIN(::fracas::interfaces::FaultLaw,    \
+                         Class,                             \
+                         name,                              \
+                         description)
+#define FRACAS_REGISTER_BREAKABLE_LAW(Class, name, description) \
+  FRACAS_REGISTER_PLUGIN(::fracas::interfaces::BreakableLaw,    \
+                         Class,                                 \
+                         name,                                  \
+                         description)
 
 #endif

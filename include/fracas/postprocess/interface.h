@@ -5,13 +5,9 @@
 
 #include <fracas/base/plugin_registry.h>
 #include <fracas/base/statistics.h>
+#include <fracas/postprocess/view.h>
 
 #include <string>
-
-namespace fracas
-{
-  class Simulator;
-}
 
 namespace fracas::postprocess
 {
@@ -35,11 +31,12 @@ namespace fracas::postprocess
       (void)prm;
     }
 
-    /// Called once, after the simulator is set up and before the first step.
+    /// Called once, after the run is set up (F_0 computed) and before the first
+    /// step.
     virtual void
-    initialize(const Simulator &simulator)
+    initialize(const View &view)
     {
-      (void)simulator;
+      (void)view;
     }
 
     /// True if after_step() must be called at every time step.
@@ -58,19 +55,19 @@ namespace fracas::postprocess
     }
 
     virtual void
-    after_step(const Simulator &simulator)
+    after_step(const View &view)
     {
-      (void)simulator;
+      (void)view;
     }
 
     virtual std::string
-    execute(const Simulator &simulator, Statistics &statistics) = 0;
+    execute(const View &view, Statistics &statistics) = 0;
 
     /// Called once after the last step.
     virtual void
-    finalize(const Simulator &simulator)
+    finalize(const View &view)
     {
-      (void)simulator;
+      (void)view;
     }
   };
 

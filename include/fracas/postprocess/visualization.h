@@ -24,10 +24,10 @@ namespace fracas::postprocess
     parse_parameters(dealii::ParameterHandler &prm) override;
 
     void
-    initialize(const Simulator &simulator) override;
+    initialize(const View &view) override;
 
     std::string
-    execute(const Simulator &simulator, Statistics &statistics) override;
+    execute(const View &view, Statistics &statistics) override;
 
   private:
     std::vector<std::pair<double, std::string>> records;

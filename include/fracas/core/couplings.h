@@ -1,0 +1,53 @@
+#ifndef fracas_core_couplings_h
+#define fracas_core_couplings_h
+
+#include <cstddef>
+#include <vector>
+
+namespace fracas::core
+{
+  /// What the interface forces read: the displacement u_n (6 per cell,
+  /// ghosts included), each cell's elastic stress at u_n (xx, yy, xy; only if
+  /// asked for, else nullptr) and the time t_n.
+  struct ForceInput
+  {
+    const double *u           = nullptr;
+    const double *cell_stress = nullptr;
+    double        time        = 0;
+  };
+
+  /**
+   * What the time integrator needs of the interfaces (implemented by
+   * interfaces::InterfaceSystem): their forces, whether they read the cells'
+   * stresses, their stiffness for the stable step, and their energies.
+   */
+  class Couplings
+  {
+  public:
+    virtual ~Couplings() = default;
+
+    virtual void
+    add_forces(const ForceInput &input, double *force) const = 0;
+
+    virtual bool
+    needs_cell_stress() const = 0;
+
+    virtual void
+    add_stiffness_row_sums(const std::vector<double> &mass,
+                           std::vector<double>       &row_sums) const = 0;
+
+    /// Stored in the interfaces (each once over the ranks) [J/m].
+    virtual double
+    stored_energy(const double *u) const = 0;
+
+    /// Work of the non-elastic interface forces on the cells so far [J/m].
+    virtual double
+    work_on_bulk() const = 0;
+
+    /// Bytes streamed per step by the interface laws (estimate).
+    virtual std::size_t
+    streamed_bytes() const = 0;
+  };
+} // namespace fracas::core
+
+#endif

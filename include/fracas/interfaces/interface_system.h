@@ -1,0 +1,104 @@
+#ifndef fracas_interfaces_interface_system_h
+#define fracas_interfaces_interface_system_h
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <fracas/core/couplings.h>
+#include <fracas/core/edge_quadrature.h>
+#include <fracas/core/offline_data.h>
+#include <fracas/interfaces/interface_law.h>
+
+#include <array>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace fracas::interfaces
+{
+  /**
+   * Every interior edge is glue, breakable or fault (core::InterfaceClass),
+   * decided at set-up from the mesh tags and the Interfaces section: fault
+   * edges take the fault law if one is chosen, edges where the breakable
+   * region indicator is positive take the breakable law if one is chosen,
+   * the others the glue coupling. The system owns one law per class (each a
+   * contiguous batch), the point geometry of the point laws, and sums their
+   * forces, stiffness bounds and energy terms.
+   */
+  class InterfaceSystem : public core::Couplings
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /// Reads the Interfaces section; @p process_zone_size is R_0 [m] (the
+    /// constant R0 of the region expression), 0 if undefined.
+    void
+    parse_parameters(dealii::ParameterHandler &prm, double process_zone_size);
+
+    /// The class of an interior edge from its fault tag and midpoint [m].
+    core::InterfaceClass
+    classify(bool on_fault, double x, double y) const;
+
+    /// Adds the point geometry of the point laws to @p data and initializes
+    /// every law.
+    void
+    initialize(core::OfflineData          &data,
+               const core::Material       &material,
+               const std::array<double, 3> initial_stress);
+
+    /// Sum the energy terms (else they cost nothing).
+    void
+    set_accounting(bool on);
+
+    /// True if a law reads the cells' stresses (SIPG).
+    bool
+    needs_cell_stress() const override;
+
+    /// Adds the forces of every class.
+    void
+    add_forces(const ForceInput &input, double *force) const override;
+
+    void
+    add_stiffness_row_sums(const std::vector<double> &mass,
+                           std::vector<double>       &row_sums) const override;
+
+    /// The laws' stored energy, work on the cells, streamed bytes.
+    double
+    stored_energy(const double *u) const override;
+    double
+    work_on_bulk() const override;
+    std::size_t
+    streamed_bytes() const override;
+
+    /// Every law's named energy terms (this rank's share) [J/m].
+    std::vector<EnergyTerm>
+    energy_terms() const;
+
+    /// The law of a class, or nullptr if the class has none (glue always has
+    /// one).
+    const InterfaceLaw *
+    law(core::InterfaceClass c) const
+    {
+      return laws[static_cast<unsigned>(c)].get();
+    }
+
+    /// Prints the counts per class and of the fault and S_0 edges.
+    void
+    print_summary(std::ostream &out, MPI_Comm communicator) const;
+
+  private:
+    std::string          glue_name, fault_name, breakable_name;
+    unsigned int         points_per_edge   = 2;
+    core::PointPlacement placement         = core::PointPlacement::gauss;
+    std::string          region_expression = "0";
+    double               r0                = 0;
+    std::unique_ptr<dealii::FunctionParser<2>>                           region;
+    std::array<std::unique_ptr<InterfaceLaw>, core::n_interface_classes> laws;
+    const core::OfflineData *data = nullptr;
+  };
+} // namespace fracas::interfaces
+
+#endif

@@ -1,0 +1,359 @@
+#ifndef fracas_interfaces_point_law_h
+#define fracas_interfaces_point_law_h
+
+#include <fracas/interfaces/interface_law.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace fracas::interfaces
+{
+  /// The total tractions on the minus side that a point function returns,
+  /// in the edge frame, tension positive [Pa].
+  struct PointTraction
+  {
+    double normal = 0;
+    double shear  = 0;
+  };
+
+  /**
+   * What the point loop keeps per point of a batch (structure of arrays):
+   * the initial tractions, the tractions of the last evaluation, and, with
+   * energy accounting only, the previous jump and traction (x, y) for the
+   * leapfrog energy identity and the work of the total traction on the
+   * jump, W = sum 1/2 (T_n + T_n+1) . (j_n+1 - j_n) [J/m^2].
+   */
+  struct PointFrame
+  {
+    std::vector<double>       sigma_n0, tau0; ///< initial tractions [Pa]
+    std::vector<double>       normal, shear;  ///< last total tractions [Pa]
+    std::vector<std::uint8_t> reported; ///< 1: the minus cell is owned here
+    // With accounting only:
+    std::vector<double> previous_jump, previous_traction; ///< 2 per point
+    std::vector<double> dissipated; ///< W per point [J/m^2]
+    double work_on_bulk = 0; ///< work of the traction change on the cells [J/m]
+    bool   started      = false;
+  };
+
+  /**
+   * The one loop of every point law over a batch: forms the jump at each
+   * integration point in the edge frame (opening along n, slip along
+   * t = (n_y, -n_x)), calls the law's point function
+   * law.point<energy>(p, opening, slip) (inlined: no virtual call per point),
+   * applies the change of traction T - T0 to both cells' nodes with the
+   * edge's shape functions, and, if @p energy, accumulates the work by the
+   * leapfrog energy identity (each point's W; the work on the cells over the
+   * points whose minus cell is owned here).
+   */
+  template <bool energy, typename Law>
+  inline void
+  run_point_loop(const core::OfflineData   &data,
+                 const core::PointGeometry &points,
+                 const Batch               &batch,
+                 PointFrame                &frame,
+                 const double              *u,
+                 double                    *force,
+                 Law                       &law)
+  {
+    const core::Interfaces &in = data.interfaces;
+    const unsigned int      nq = points.n_per_interface;
+    for (std::uint32_t i = batch.begin; i < batch.end; ++i)
+      {
+        const std::size_t b       = i - batch.begin;
+        const std::size_t m       = 6 * std::size_t(in.cell_minus[i]),
+                          pl      = 6 * std::size_t(in.cell_plus[i]);
+        const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
+        const double        nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
+        const double        tx = ny, ty = -nx;
+        const double        ja[2] = {u[pl + 2 * nodes[2]] - u[m + 2 * nodes[0]],
+                                     u[pl + 2 * nodes[2] + 1] -
+                                       u[m + 2 * nodes[0] + 1]};
+        const double        jb[2] = {u[pl + 2 * nodes[3]] - u[m + 2 * nodes[1]],
+                                     u[pl + 2 * nodes[3] + 1] -
+                                       u[m + 2 * nodes[1] + 1]};
+        for (unsigned int q = 0; q < nq; ++q)
+          {
+            const std::size_t p  = b * nq + q;
+            const double      s  = points.s[q];
+            const double      jx = (1 - s) * ja[0] + s * jb[0],
+                         jy      = (1 - s) * ja[1] + s * jb[1];
+            const PointTraction t =
+              law.template point<energy>(p,
+                                         jx * nx + jy * ny,
+                                         jx * tx + jy * ty);
+            // The change of traction, on the minus side, in x, y.
+            const double dn = t.normal - frame.sigma_n0[p],
+                         dt = t.shear - frame.tau0[p];
+            const double w  = points.weight[p];
+            const double fx = w * (dn * nx + dt * tx),
+                         fy = w * (dn * ny + dt * ty);
+            if constexpr (energy)
+              {
+                const double Tx = t.normal * nx + t.shear * tx,
+                             Ty = t.normal * ny + t.shear * ty;
+                if (frame.started)
+                  {
+                    const double djx = jx - frame.previous_jump[2 * p],
+                                 djy = jy - frame.previous_jump[2 * p + 1];
+                    const double *T  = &frame.previous_traction[2 * p];
+                    frame.dissipated[p] +=
+                      0.5 * ((T[0] + Tx) * djx + (T[1] + Ty) * djy);
+                    if (frame.reported[p])
+                      {
+                        const double t0x = frame.sigma_n0[p] * nx +
+                                           frame.tau0[p] * tx,
+                                     t0y = frame.sigma_n0[p] * ny +
+                                           frame.tau0[p] * ty;
+                        frame.work_on_bulk -= 0.5 * w *
+                                              ((T[0] - t0x + Tx - t0x) * djx +
+                                               (T[1] - t0y + Ty - t0y) * djy);
+                      }
+                  }
+                frame.previous_jump[2 * p]         = jx;
+                frame.previous_jump[2 * p + 1]     = jy;
+                frame.previous_traction[2 * p]     = Tx;
+                frame.previous_traction[2 * p + 1] = Ty;
+              }
+            frame.normal[p] = t.normal;
+            frame.shear[p]  = t.shear;
+            force[m + 2 * nodes[0]] += (1 - s) * fx;
+            force[m + 2 * nodes[0] + 1] += (1 - s) * fy;
+            force[m + 2 * nodes[1]] += s * fx;
+            force[m + 2 * nodes[1] + 1] += s * fy;
+            force[pl + 2 * nodes[2]] -= (1 - s) * fx;
+            force[pl + 2 * nodes[2] + 1] -= (1 - s) * fy;
+            force[pl + 2 * nodes[3]] -= s * fx;
+            force[pl + 2 * nodes[3] + 1] -= s * fy;
+          }
+      }
+    frame.started = true;
+  }
+
+  /**
+   * The base of the point laws (fault, breakable): the loop, the initial
+   * tractions, the stable-step bound from the law's initial stiffness, the
+   * generic energy terms and the fields by name. Derived provides
+   *   template <bool energy> PointTraction point(std::size_t p, double
+   *   opening, double slip);   the point function (total tractions)
+   *   void begin_step(double time);         before each batch evaluation
+   *   std::array<double, 2> initial_stiffness(std::size_t p) const;  k_n,
+   *   k_t [Pa/m] before anything slips, for the stable step
+   *   void initialize_points();             after the frame is set up
+   * and registers its per-point fields with add_field().
+   */
+  template <typename Derived, typename Base>
+  class PointLaw : public Base
+  {
+  public:
+    void
+    initialize(const Setup &s) override
+    {
+      Base::initialize(s);
+      points = &s.data->points[static_cast<unsigned>(s.interface_class)];
+      const std::size_t n = points->n();
+      frame               = PointFrame();
+      for (auto *v :
+           {&frame.sigma_n0, &frame.tau0, &frame.normal, &frame.shear})
+        v->assign(n, 0.0);
+      frame.reported.assign(n, 0);
+      const core::Interfaces &in  = s.data->interfaces;
+      const auto             &sig = s.initial_stress;
+      for (std::uint32_t i = s.batch.begin; i < s.batch.end; ++i)
+        {
+          const double nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
+          const double txn[2] = {sig[0] * nx + sig[2] * ny,
+                                 sig[2] * nx + sig[1] * ny};
+          for (unsigned int q = 0; q < points->n_per_interface; ++q)
+            {
+              const std::size_t p = point_index(i, q);
+              frame.sigma_n0[p]   = txn[0] * nx + txn[1] * ny;
+              frame.tau0[p]       = txn[0] * ny - txn[1] * nx;
+              frame.reported[p]   = in.owned[i] & 1;
+            }
+        }
+      fields.clear();
+      add_field("normal_traction", &frame.normal);
+      add_field("shear_traction", &frame.shear);
+      derived().initialize_points();
+      // Before the first step the tractions are the initial ones (the
+      // nucleation may have changed tau0).
+      frame.normal = frame.sigma_n0;
+      frame.shear  = frame.tau0;
+    }
+
+    void
+    set_accounting(const bool on) override
+    {
+      Base::set_accounting(on);
+      const std::size_t n = on ? points->n() : 0;
+      frame.previous_jump.assign(2 * n, 0.0);
+      frame.previous_traction.assign(2 * n, 0.0);
+      frame.dissipated.assign(n, 0.0);
+      if (on)
+        add_field("dissipated", &frame.dissipated);
+    }
+
+    void
+    add_forces(const ForceInput &input, double *force) override
+    {
+      derived().begin_step(input.time);
+      if (this->accounting)
+        run_point_loop<true>(*this->setup.data,
+                             *points,
+                             this->setup.batch,
+                             frame,
+                             input.u,
+                             force,
+                             derived());
+      else
+        run_point_loop<false>(*this->setup.data,
+                              *points,
+                              this->setup.batch,
+                              frame,
+                              input.u,
+                              force,
+                              derived());
+    }
+
+    double
+    stored_energy(const double *) const override
+    {
+      // The forces are accounted as work (work_on_bulk): the elastic-loading
+      // springs' energy is part of it.
+      return 0;
+    }
+
+    double
+    work_on_bulk() const override
+    {
+      return frame.work_on_bulk;
+    }
+
+    void
+    add_stiffness_row_sums(const std::vector<double> &mass,
+                           std::vector<double>       &row_sums) const override
+    {
+      // Point p couples node a (weight 1 - s) and node b (weight s) of both
+      // cells through w (k_n n n + k_t t t): the row of dof (node, d) sums
+      // w |phi_node| (|phi_a| + |phi_b|) (|k_n n_d n_e + k_t t_d t_e|) over e
+      // and both cells, each divided by sqrt(m_i m_j).
+      const core::Interfaces &in = this->setup.data->interfaces;
+      for (std::uint32_t i = this->setup.batch.begin; i < this->setup.batch.end;
+           ++i)
+        {
+          const std::uint32_t cells[2] = {in.cell_minus[i], in.cell_plus[i]};
+          const std::uint8_t *nodes    = &in.nodes[4 * std::size_t(i)];
+          const double        nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
+          const double        n[2] = {nx, ny}, t[2] = {ny, -nx};
+          for (unsigned int q = 0; q < points->n_per_interface; ++q)
+            {
+              const std::size_t p      = point_index(i, q);
+              const auto        k      = derived().initial_stiffness(p);
+              const double      w      = points->weight[p];
+              const double      phi[2] = {1 - points->s[q], points->s[q]};
+              for (unsigned int side = 0; side < 2; ++side)
+                for (unsigned int a = 0; a < 2; ++a)
+                  for (unsigned int d = 0; d < 2; ++d)
+                    {
+                      double sum = 0;
+                      for (unsigned int other = 0; other < 2; ++other)
+                        for (unsigned int bnode = 0; bnode < 2; ++bnode)
+                          for (unsigned int e = 0; e < 2; ++e)
+                            sum +=
+                              w * std::abs(phi[a] * phi[bnode]) *
+                              std::abs(k[0] * n[d] * n[e] +
+                                       k[1] * t[d] * t[e]) /
+                              std::sqrt(mass[cells[side]] * mass[cells[other]]);
+                      row_sums[6 * std::size_t(cells[side]) +
+                               2 * nodes[2 * side + a] + d] += sum;
+                    }
+            }
+        }
+    }
+
+    void
+    traction_change(const std::uint32_t i,
+                    const unsigned int  q,
+                    const double *,
+                    double t[2]) const override
+    {
+      const std::size_t p  = point_index(i, q);
+      const double      nx = this->setup.data->interfaces.normal[2 * i],
+                   ny      = this->setup.data->interfaces.normal[2 * i + 1];
+      const double dn      = frame.normal[p] - frame.sigma_n0[p],
+                   ds      = frame.shear[p] - frame.tau0[p];
+      t[0]                 = dn * nx + ds * ny;
+      t[1]                 = dn * ny - ds * nx;
+    }
+
+    std::vector<std::string>
+    field_names() const override
+    {
+      std::vector<std::string> names;
+      for (const auto &f : fields)
+        names.push_back(f.first);
+      return names;
+    }
+
+    const std::vector<double> *
+    field(const std::string &name) const override
+    {
+      const auto f = fields.find(name);
+      return f == fields.end() ? nullptr : f->second;
+    }
+
+    const PointFrame &
+    point_frame() const
+    {
+      return frame;
+    }
+
+  protected:
+    std::size_t
+    point_index(const std::uint32_t i, const unsigned int q) const
+    {
+      return std::size_t(i - this->setup.batch.begin) *
+               points->n_per_interface +
+             q;
+    }
+
+    void
+    add_field(const std::string &name, const std::vector<double> *values)
+    {
+      fields[name] = values;
+    }
+
+    /// Sum over the points this rank reports of weight * value [J/m].
+    double
+    reported_integral(const std::vector<double> &per_point) const
+    {
+      double sum = 0;
+      for (std::size_t p = 0; p < per_point.size(); ++p)
+        if (frame.reported[p])
+          sum += points->weight[p] * per_point[p];
+      return sum;
+    }
+
+    const core::PointGeometry *points = nullptr;
+    PointFrame                 frame;
+
+  private:
+    Derived &
+    derived()
+    {
+      return static_cast<Derived &>(*this);
+    }
+    const Derived &
+    derived() const
+    {
+      return static_cast<const Derived &>(*this);
+    }
+
+    std::map<std::string, const std::vector<double> *> fields;
+  };
+} // namespace fracas::interfaces
+
+#endif

@@ -1,0 +1,73 @@
+#ifndef fracas_postprocess_manager_h
+#define fracas_postprocess_manager_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <fracas/base/statistics.h>
+#include <fracas/postprocess/interface.h>
+#include <fracas/postprocess/view.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fracas::postprocess
+{
+  /**
+   * The Output and Postprocessors sections: where output goes, how often,
+   * and the list of postprocessors, each run at every output step (and
+   * after every time step for those that need it); statistics.csv gets one
+   * row per output step.
+   */
+  class Manager
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    const std::string &
+    output_directory() const
+    {
+      return directory;
+    }
+
+    /// Simulated time between output steps [s] (0: every step).
+    double
+    interval() const
+    {
+      return output_interval;
+    }
+
+    /// True if a postprocessor needs the energies summed.
+    bool
+    needs_energy_accounting() const;
+
+    /// Creates the output directory and statistics.csv, initializes each
+    /// postprocessor.
+    void
+    initialize(const View &view);
+
+    /// After every time step (receivers).
+    void
+    after_step(const View &view);
+
+    /// One statistics row; returns the screen line of the postprocessors.
+    std::string
+    execute(const View &view);
+
+    void
+    finalize(const View &view);
+
+  private:
+    std::string                             directory       = "output";
+    double                                  output_interval = 0.1;
+    std::vector<std::unique_ptr<Interface>> postprocessors;
+    std::vector<Interface *>                every_step;
+    Statistics                              statistics;
+  };
+} // namespace fracas::postprocess
+
+#endif

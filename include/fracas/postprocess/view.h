@@ -1,0 +1,124 @@
+#ifndef fracas_postprocess_view_h
+#define fracas_postprocess_view_h
+
+#include <fracas/core/elastic_operator.h>
+#include <fracas/core/material.h>
+#include <fracas/core/offline_data.h>
+#include <fracas/core/time_integrator.h>
+#include <fracas/interfaces/interface_system.h>
+
+#include <mpi.h>
+
+#include <array>
+#include <string>
+
+namespace fracas::postprocess
+{
+  /**
+   * What a postprocessor may read of a run, and nothing it may change: the
+   * time, the offline data, the material, the state (through the time
+   * integrator and the elastic operator), the interface laws (their fields
+   * and energy terms by name), and where to write. Made once by the time
+   * loop after set-up.
+   */
+  class View
+  {
+  public:
+    View(MPI_Comm                           communicator,
+         const std::string                 &output_directory,
+         double                             length_unit,
+         const core::OfflineData           &data,
+         const core::Material              &material,
+         const std::array<double, 3>       &initial_stress,
+         const core::ElasticOperator       &op,
+         const core::TimeIntegrator        &integrator,
+         const interfaces::InterfaceSystem &interfaces)
+      : comm(communicator)
+      , directory(output_directory)
+      , unit(length_unit)
+      , data(data)
+      , medium(material)
+      , sigma0(initial_stress)
+      , op(op)
+      , ti(integrator)
+      , system(interfaces)
+    {}
+
+    double
+    time() const
+    {
+      return ti.time();
+    }
+    unsigned long
+    step_number() const
+    {
+      return ti.step_number();
+    }
+    double
+    time_step() const
+    {
+      return ti.time_step();
+    }
+    MPI_Comm
+    communicator() const
+    {
+      return comm;
+    }
+    const std::string &
+    output_directory() const
+    {
+      return directory;
+    }
+    /// Metres per length unit of the Mesh and Postprocessors sections (1, or
+    /// R_0).
+    double
+    length_unit() const
+    {
+      return unit;
+    }
+    const core::OfflineData &
+    offline_data() const
+    {
+      return data;
+    }
+    const core::Material &
+    material() const
+    {
+      return medium;
+    }
+    /// sigma0 (xx, yy, xy) [Pa]
+    const std::array<double, 3> &
+    initial_stress() const
+    {
+      return sigma0;
+    }
+    const core::ElasticOperator &
+    elastic_operator() const
+    {
+      return op;
+    }
+    const core::TimeIntegrator &
+    integrator() const
+    {
+      return ti;
+    }
+    const interfaces::InterfaceSystem &
+    interfaces() const
+    {
+      return system;
+    }
+
+  private:
+    MPI_Comm                           comm;
+    std::string                        directory;
+    double                             unit;
+    const core::OfflineData           &data;
+    const core::Material              &medium;
+    std::array<double, 3>              sigma0;
+    const core::ElasticOperator       &op;
+    const core::TimeIntegrator        &ti;
+    const interfaces::InterfaceSystem &system;
+  };
+} // namespace fracas::postprocess
+
+#endif

@@ -1,0 +1,89 @@
+#ifndef fracas_time_loop_h
+#define fracas_time_loop_h
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+
+#include <fracas/core/boundary_conditions.h>
+#include <fracas/core/elastic_operator.h>
+#include <fracas/core/ghost_exchange.h>
+#include <fracas/core/material.h>
+#include <fracas/core/offline_data.h>
+#include <fracas/core/part_parameters.h>
+#include <fracas/core/time_integrator.h>
+#include <fracas/initial_stress/interface.h>
+#include <fracas/interfaces/interface_system.h>
+#include <fracas/mesh/discretization.h>
+#include <fracas/postprocess/manager.h>
+#include <fracas/postprocess/view.h>
+
+#include <array>
+#include <memory>
+
+namespace fracas
+{
+  /**
+   * Owns the parts of a run (discretization, offline data, elastic operator,
+   * interface system, boundary conditions, time integrator, postprocessors),
+   * each reading its own parameter subsection, and runs the loop: a step,
+   * the every-step postprocessors, and the output at the output cadence.
+   */
+  class TimeLoop
+  {
+  public:
+    explicit TimeLoop(MPI_Comm communicator);
+    ~TimeLoop();
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /// Reads and checks every parameter; throws InputError naming the
+    /// parameter.
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    void
+    run();
+
+  private:
+    void
+    setup();
+    void
+    setup_source();
+    void
+    print_offline_summary() const;
+    void
+    check_finite() const;
+    void
+    output();
+    void
+    print_figures(double loop_seconds) const;
+
+    MPI_Comm                                   comm;
+    dealii::ConditionalOStream                 pcout;
+    std::unique_ptr<mesh::Discretization>      discretization;
+    core::OfflineData                          offline;
+    core::Material                             material;
+    std::unique_ptr<initial_stress::Interface> initial_stress_model;
+    double                                     length_scale = 1;
+    std::array<double, 3>                      sigma0       = {{0, 0, 0}};
+    interfaces::InterfaceSystem                interfaces;
+    core::BoundaryParameters                   boundary_parameters;
+    core::DampingParameters                    damping;
+    core::InitialConditions                    initial_conditions;
+    core::SourceParameters                     source;
+    core::TimeParameters                       time_parameters;
+    postprocess::Manager                       postprocessors;
+
+    std::unique_ptr<core::ElasticOperator>    op;
+    std::unique_ptr<core::BoundaryConditions> boundary;
+    std::unique_ptr<core::GhostExchange>      exchange;
+    std::unique_ptr<core::TimeIntegrator>     integrator;
+    std::unique_ptr<postprocess::View>        view;
+    std::unique_ptr<dealii::TimerOutput>      timer;
+    double                                    loop_wall_start = 0;
+  };
+} // namespace fracas
+
+#endif

@@ -1,0 +1,301 @@
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <fracas/base/input_error.h>
+#include <fracas/base/parameters.h>
+#include <fracas/core/offline_data_builder.h>
+#include <fracas/interfaces/interface_system.h>
+
+#include <iomanip>
+
+namespace fracas::interfaces
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /// "none" and the registered names, for a Patterns::Selection.
+    std::string
+    none_or(const std::string &names)
+    {
+      return names.empty() ? "none" : "none|" + names;
+    }
+
+    /// Creates the law @p name of a registry and reads its subsection.
+    template <typename Registry>
+    std::unique_ptr<InterfaceLaw>
+    create_law(ParameterHandler  &prm,
+               const std::string &name,
+               const std::string &parameter)
+    {
+      auto law = Registry::create(name, parameter);
+      prm.enter_subsection(name);
+      law->parse_parameters(prm);
+      prm.leave_subsection();
+      return law;
+    }
+  } // namespace
+
+  void
+  InterfaceSystem::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Interfaces");
+    prm.declare_entry(
+      "Coupling",
+      "penalty",
+      Patterns::Selection(GlueLawRegistry::names()),
+      "The law of the glue: the intact interfaces that never break (every "
+      "interior edge that is neither the fault with a fault law nor breakable):" +
+        GlueLawRegistry::documentation());
+    prm.declare_entry(
+      "Points per edge",
+      "2",
+      Patterns::Integer(1, 2),
+      "Integration points per interface: 1 (midpoint) or 2 [-]. With 1, a "
+      "jump that changes sign along the edge is not resisted.");
+    prm.declare_entry(
+      "Point placement",
+      "gauss",
+      Patterns::Selection("gauss|nodes"),
+      "Where the 2 points of the fault and breakable laws sit: `gauss' (2-point "
+      "Gauss) or `nodes' (the edge's end nodes, Lobatto: each point acts on one "
+      "node pair, as the split-node faults of SEM and FD rupture codes). The glue "
+      "uses Gauss points.");
+    GlueLawRegistry::declare_parameters(prm);
+    prm.declare_entry(
+      "Fault law",
+      "none",
+      Patterns::Selection(none_or(FaultLawRegistry::names())),
+      "The law of the main fault's edges; `none': they are glue." +
+        FaultLawRegistry::documentation());
+    FaultLawRegistry::declare_parameters(prm);
+    prm.declare_entry(
+      "Breakable law",
+      "none",
+      Patterns::Selection(none_or(BreakableLawRegistry::names())),
+      "The law of the breakable off-fault edges (inside Breakable region); "
+      "`none': no edge can break (a purely elastic medium, at no cost)." +
+        BreakableLawRegistry::documentation());
+    BreakableLawRegistry::declare_parameters(prm);
+    prm.declare_entry(
+      "Breakable region",
+      "0",
+      Patterns::Anything(),
+      "Indicator of the breakable region, a muparser expression of the edge "
+      "midpoint x, y [m] (the constant R0 is R_0 [m] of the depth model): edges "
+      "where it is > 0 take the Breakable law, e.g. `abs(y) < 5*R0 & abs(x) < 40*R0'.");
+    prm.leave_subsection();
+  }
+
+  void
+  InterfaceSystem::parse_parameters(ParameterHandler &prm,
+                                    const double      process_zone_size)
+  {
+    r0 = process_zone_size;
+    prm.enter_subsection("Interfaces");
+    glue_name         = prm.get("Coupling");
+    points_per_edge   = prm.get_integer("Points per edge");
+    placement         = prm.get("Point placement") == "nodes" ?
+                          core::PointPlacement::nodes :
+                          core::PointPlacement::gauss;
+    fault_name        = prm.get("Fault law");
+    breakable_name    = prm.get("Breakable law");
+    region_expression = prm.get("Breakable region");
+    const auto k      = [](core::InterfaceClass c) {
+      return static_cast<unsigned>(c);
+    };
+    laws[k(core::InterfaceClass::glue)] =
+      create_law<GlueLawRegistry>(prm, glue_name, "Interfaces/Coupling");
+    laws[k(core::InterfaceClass::fault)].reset();
+    laws[k(core::InterfaceClass::breakable)].reset();
+    if (fault_name != "none")
+      {
+        laws[k(core::InterfaceClass::fault)] =
+          create_law<FaultLawRegistry>(prm, fault_name, "Interfaces/Fault law");
+        require(
+          points_per_edge == 2,
+          "Interfaces/Points per edge = 1 with Interfaces/Fault law = " +
+            fault_name +
+            ": the fault needs 2; with the midpoint alone a slip that changes sign along an edge "
+            "is unresisted (TPV3-2D came out 125-140 % off in rupture time).");
+      }
+    if (breakable_name != "none")
+      laws[k(core::InterfaceClass::breakable)] =
+        create_law<BreakableLawRegistry>(prm,
+                                         breakable_name,
+                                         "Interfaces/Breakable law");
+    prm.leave_subsection();
+
+    region = std::make_unique<FunctionParser<2>>();
+    try
+      {
+        region->initialize("x,y", region_expression, {{"R0", r0}});
+        (void)region->value(Point<2>());
+      }
+    catch (const ExceptionBase &e)
+      {
+        throw InputError("Interfaces/Breakable region = <" + region_expression +
+                         "> does not parse: " + describe(e));
+      }
+  }
+
+  core::InterfaceClass
+  InterfaceSystem::classify(const bool   on_fault,
+                            const double x,
+                            const double y) const
+  {
+    if (on_fault && law(core::InterfaceClass::fault))
+      return core::InterfaceClass::fault;
+    if (!on_fault && law(core::InterfaceClass::breakable) &&
+        region->value(Point<2>(x, y)) > 0)
+      return core::InterfaceClass::breakable;
+    return core::InterfaceClass::glue;
+  }
+
+  void
+  InterfaceSystem::initialize(core::OfflineData          &offline,
+                              const core::Material       &material,
+                              const std::array<double, 3> initial_stress)
+  {
+    data = &offline;
+    for (unsigned int k = 0; k < core::n_interface_classes; ++k)
+      if (laws[k])
+        {
+          const auto c = static_cast<core::InterfaceClass>(k);
+          Setup      setup;
+          setup.data            = &offline;
+          setup.material        = material;
+          setup.interface_class = c;
+          setup.quadrature =
+            core::EdgeQuadrature(points_per_edge,
+                                 c == core::InterfaceClass::glue ?
+                                   core::PointPlacement::gauss :
+                                   placement);
+          setup.initial_stress    = initial_stress;
+          setup.process_zone_size = r0;
+          setup.batch             = {offline.interfaces.begin[k],
+                                     offline.interfaces.begin[k + 1]};
+          if (c != core::InterfaceClass::glue)
+            core::add_point_geometry(offline,
+                                     c,
+                                     setup.quadrature.n,
+                                     setup.quadrature.s,
+                                     setup.quadrature.w);
+          laws[k]->initialize(setup);
+        }
+  }
+
+  void
+  InterfaceSystem::set_accounting(const bool on)
+  {
+    for (auto &l : laws)
+      if (l)
+        l->set_accounting(on);
+  }
+
+  bool
+  InterfaceSystem::needs_cell_stress() const
+  {
+    for (const auto &l : laws)
+      if (l && l->needs_cell_stress())
+        return true;
+    return false;
+  }
+
+  void
+  InterfaceSystem::add_forces(const ForceInput &input, double *force) const
+  {
+    for (const auto &l : laws)
+      if (l)
+        l->add_forces(input, force);
+  }
+
+  void
+  InterfaceSystem::add_stiffness_row_sums(const std::vector<double> &mass,
+                                          std::vector<double> &row_sums) const
+  {
+    for (const auto &l : laws)
+      if (l)
+        l->add_stiffness_row_sums(mass, row_sums);
+  }
+
+  double
+  InterfaceSystem::stored_energy(const double *u) const
+  {
+    double sum = 0;
+    for (const auto &l : laws)
+      if (l)
+        sum += l->stored_energy(u);
+    return sum;
+  }
+
+  double
+  InterfaceSystem::work_on_bulk() const
+  {
+    double sum = 0;
+    for (const auto &l : laws)
+      if (l)
+        sum += l->work_on_bulk();
+    return sum;
+  }
+
+  std::size_t
+  InterfaceSystem::streamed_bytes() const
+  {
+    std::size_t sum = 0;
+    for (const auto &l : laws)
+      if (l)
+        sum += l->streamed_bytes();
+    return sum;
+  }
+
+  std::vector<EnergyTerm>
+  InterfaceSystem::energy_terms() const
+  {
+    std::vector<EnergyTerm> terms;
+    for (const auto &l : laws)
+      if (l)
+        for (const auto &t : l->energy_terms())
+          terms.push_back(t);
+    return terms;
+  }
+
+  void
+  InterfaceSystem::print_summary(std::ostream &out, const MPI_Comm comm) const
+  {
+    const core::Interfaces &in                       = data->interfaces;
+    unsigned long counted[core::n_interface_classes] = {0, 0, 0}, s0 = 0,
+                  fault = 0;
+    double fault_length = 0;
+    for (unsigned int k = 0; k < core::n_interface_classes; ++k)
+      for (std::uint32_t i = in.begin[k]; i < in.begin[k + 1]; ++i)
+        counted[k] += in.owned[i] & 1;
+    for (const std::uint32_t i : in.energy_surface)
+      s0 += in.owned[i] & 1;
+    for (const std::uint32_t i : in.fault_edges)
+      if (in.owned[i] & 1)
+        {
+          ++fault;
+          fault_length += in.length[i];
+        }
+    const auto sum  = [comm](auto v) { return Utilities::MPI::sum(v, comm); };
+    const auto name = [](const std::unique_ptr<InterfaceLaw> &l,
+                         const std::string                   &n) {
+      return l ? n : std::string("none");
+    };
+    unsigned long totals[core::n_interface_classes];
+    for (unsigned int k = 0; k < core::n_interface_classes; ++k)
+      totals[k] = sum(counted[k]);
+    const unsigned long s0_total = sum(s0), fault_total = sum(fault);
+    const double        length = sum(fault_length);
+    if (Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+    out << std::setprecision(12) << "Interfaces: " << fault_total
+        << " fault edges (fault length = " << length << " m), " << s0_total
+        << " S_0 edges; classes: " << totals[0] << " fault ("
+        << name(laws[0], fault_name) << "), " << totals[1] << " breakable ("
+        << name(laws[1], breakable_name) << "), " << totals[2] << " glue ("
+        << glue_name << ")\n";
+  }
+} // namespace fracas::interfaces

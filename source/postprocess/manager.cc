@@ -1,0 +1,119 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <fracas/base/parameters.h>
+#include <fracas/postprocess/manager.h>
+
+#include <filesystem>
+
+namespace fracas::postprocess
+{
+  using namespace dealii;
+
+  void
+  Manager::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    prm.declare_entry("Directory",
+                      "output",
+                      Patterns::DirectoryName(),
+                      "Directory of all output (created if missing).");
+    prm.declare_entry(
+      "Interval",
+      "0.1",
+      Patterns::Double(0),
+      "Simulated time between output steps [s]: a row of statistics.csv and the "
+      "postprocessors' output; 0: every time step.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Postprocessors");
+    prm.declare_entry(
+      "List of postprocessors",
+      "visualization, energy",
+      Patterns::MultipleSelection(Registry::names()),
+      "Comma-separated postprocessors, run at every output step:" +
+        Registry::documentation());
+    Registry::declare_parameters(prm);
+    prm.leave_subsection();
+  }
+
+  void
+  Manager::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    directory       = prm.get("Directory");
+    output_interval = prm.get_double("Interval");
+    prm.leave_subsection();
+    require(!directory.empty(), "Output/Directory: must not be empty.");
+
+    prm.enter_subsection("Postprocessors");
+    postprocessors.clear();
+    for (const std::string &name :
+         Utilities::split_string_list(prm.get("List of postprocessors")))
+      {
+        postprocessors.push_back(
+          Registry::create(name, "Postprocessors/List of postprocessors"));
+        prm.enter_subsection(name);
+        postprocessors.back()->parse_parameters(prm);
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+  bool
+  Manager::needs_energy_accounting() const
+  {
+    for (const auto &p : postprocessors)
+      if (p->needs_energy_accounting())
+        return true;
+    return false;
+  }
+
+  void
+  Manager::initialize(const View &view)
+  {
+    if (Utilities::MPI::this_mpi_process(view.communicator()) == 0)
+      {
+        std::filesystem::create_directories(directory);
+        statistics.open(directory + "/statistics.csv");
+      }
+    MPI_Barrier(view.communicator());
+    every_step.clear();
+    for (auto &p : postprocessors)
+      {
+        p->initialize(view);
+        if (p->needs_every_step())
+          every_step.push_back(p.get());
+      }
+  }
+
+  void
+  Manager::after_step(const View &view)
+  {
+    for (auto *p : every_step)
+      p->after_step(view);
+  }
+
+  std::string
+  Manager::execute(const View &view)
+  {
+    statistics.begin_row(view.time(), view.step_number());
+    std::string line;
+    for (auto &p : postprocessors)
+      {
+        const std::string text = p->execute(view, statistics);
+        if (!text.empty())
+          line += (line.empty() ? "" : ", ") + text;
+      }
+    statistics.end_row();
+    return line;
+  }
+
+  void
+  Manager::finalize(const View &view)
+  {
+    for (auto &p : postprocessors)
+      p->finalize(view);
+  }
+} // namespace fracas::postprocess

@@ -1,0 +1,351 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
+
+#include <fracas/base/input_error.h>
+#include <fracas/base/mpi_tools.h>
+#include <fracas/base/parameters.h>
+#include <fracas/core/offline_data_builder.h>
+#include <fracas/time_loop.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+
+namespace fracas
+{
+  using namespace dealii;
+
+  namespace
+  {
+    double
+    wall_clock()
+    {
+      return std::chrono::duration<double>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+    }
+  } // namespace
+
+  TimeLoop::TimeLoop(MPI_Comm communicator)
+    : comm(communicator)
+    , pcout(std::cout, Utilities::MPI::this_mpi_process(communicator) == 0)
+    , discretization(std::make_unique<mesh::Discretization>(communicator))
+  {}
+
+  TimeLoop::~TimeLoop() = default;
+
+  void
+  TimeLoop::declare_parameters(ParameterHandler &prm)
+  {
+    mesh::Discretization::declare_parameters(prm);
+    core::MaterialParameters::declare(prm);
+    interfaces::InterfaceSystem::declare_parameters(prm);
+    core::BoundaryParameters::declare(prm);
+    core::DampingParameters::declare(prm);
+    initial_stress::declare_parameters(prm);
+    core::InitialConditions::declare(prm);
+    core::SourceParameters::declare(prm);
+    core::TimeSection::declare(prm);
+    postprocess::Manager::declare_parameters(prm);
+  }
+
+  void
+  TimeLoop::parse_parameters(ParameterHandler &prm)
+  {
+    discretization->parse_parameters(prm);
+    material             = core::MaterialParameters::parse(prm);
+    initial_stress_model = initial_stress::parse_parameters(prm, material);
+    const double r0      = initial_stress_model->process_zone_size();
+    length_scale         = 1.0;
+    if (discretization->length_unit() == "R_0")
+      {
+        require(
+          r0 > 0,
+          "Mesh/Length unit = R_0: needs an initial stress model that defines R_0 "
+          "(Initial stress/Model = depth).");
+        length_scale = r0;
+        discretization->scale_lengths(length_scale);
+      }
+    interfaces.parse_parameters(prm, r0);
+    boundary_parameters.parse(prm);
+    damping.parse(prm, r0);
+    initial_conditions.parse(prm);
+    source.parse(prm);
+    time_parameters = core::TimeSection::parse(prm);
+    postprocessors.parse_parameters(prm);
+  }
+
+  void
+  TimeLoop::setup()
+  {
+    {
+      TimerOutput::Scope scope(*timer, "setup: mesh");
+      discretization->setup(pcout.get_stream());
+    }
+    {
+      TimerOutput::Scope scope(*timer, "setup: offline data");
+      offline =
+        core::build_offline_data(discretization->triangulation(),
+                                 [this](bool on_fault, double x, double y) {
+                                   return interfaces.classify(on_fault, x, y);
+                                 });
+      discretization->clear_face_tags();
+      sigma0 = initial_stress_model->stress();
+      interfaces.initialize(offline, material, sigma0);
+    }
+    print_offline_summary();
+    pcout << std::setprecision(6) << "Material: rho = " << material.density
+          << " kg/m^3, c_p = " << material.c_p << " m/s, c_s = " << material.c_s
+          << " m/s, E = " << material.youngs_modulus()
+          << " Pa, nu = " << material.poisson_ratio()
+          << ", mu = " << material.mu() << " Pa\n";
+    if (pcout.is_active())
+      initial_stress_model->print(pcout.get_stream());
+
+    op       = std::make_unique<core::ElasticOperator>(offline,
+                                                 material,
+                                                 damping.fractions(offline));
+    boundary = std::make_unique<core::BoundaryConditions>(
+      offline,
+      material,
+      boundary_parameters.types,
+      boundary_parameters.penalty_factor);
+    exchange = std::make_unique<core::GhostExchange>(offline.ghosts,
+                                                     comm,
+                                                     core::dofs_per_cell);
+    setup_source();
+    integrator               = std::make_unique<core::TimeIntegrator>(offline,
+                                                        *op,
+                                                        interfaces,
+                                                        *boundary,
+                                                        source.source,
+                                                        *exchange,
+                                                        material.density,
+                                                        time_parameters);
+    const core::StableStep s = integrator->setup_time_step(comm);
+    pcout << std::setprecision(6) << "Time step: dt = " << s.dt
+          << " s (stable bound " << s.stable_dt
+          << " s; omega_max^2 <= " << s.element_bound << " cells + "
+          << s.coupling_bound << " couplings 1/s^2, damping ratio "
+          << s.damping_ratio << "), "
+          << std::ceil(time_parameters.end_time / s.dt - 1e-6) << " steps to "
+          << time_parameters.end_time << " s\n";
+
+    view =
+      std::make_unique<postprocess::View>(comm,
+                                          postprocessors.output_directory(),
+                                          length_scale,
+                                          offline,
+                                          material,
+                                          sigma0,
+                                          *op,
+                                          *integrator,
+                                          interfaces);
+    // The energies are summed only if a postprocessor asks; then the state
+    // at t = 0 (F_0 included) before the postprocessors first look at it.
+    const bool accounting = postprocessors.needs_energy_accounting();
+    interfaces.set_accounting(accounting);
+    integrator->set_accounting(accounting);
+    initial_conditions.apply(offline,
+                             integrator->displacement(),
+                             integrator->initial_velocity());
+    integrator->initialize();
+    postprocessors.initialize(*view);
+  }
+
+  void
+  TimeLoop::setup_source()
+  {
+    if (!source.enabled)
+      return;
+    // The point may sit on an edge between ranks: the cell of lowest global
+    // index takes it.
+    const std::uint64_t mine =
+      source.source.locate(offline, source.x, source.y);
+    const std::uint64_t best = min_over_ranks(mine, comm);
+    require(best != std::numeric_limits<std::uint64_t>::max(),
+            "Sources/Point force/x, y = (" + format_number(source.x) + ", " +
+              format_number(source.y) + ") m: the point is outside the mesh.");
+    source.source.active = (mine == best);
+  }
+
+  void
+  TimeLoop::print_offline_summary() const
+  {
+    const core::Interfaces &in        = offline.interfaces;
+    unsigned long           partition = 0;
+    double                  area      = 0;
+    for (std::uint32_t c = 0; c < offline.cells.n_owned; ++c)
+      area += offline.cells.area[c];
+    for (std::uint32_t i = 0; i < in.n(); ++i)
+      partition += (in.owned[i] != 3);
+
+    // Ghost check: the owners' node coordinates, received through the ghost
+    // exchange, must equal the ghost cells' own coordinates.
+    std::vector<double> received(offline.cells.coordinates);
+    std::fill(received.begin() + 6 * std::size_t(offline.cells.n_owned),
+              received.end(),
+              0.0);
+    core::GhostExchange(offline.ghosts, comm, 6).exchange(received.data());
+    unsigned long matched = 0;
+    for (std::uint32_t i = 0; i < in.n(); ++i)
+      if (in.owned[i] != 3)
+        {
+          const std::size_t m    = 6 * std::size_t(in.cell_minus[i]),
+                            p    = 6 * std::size_t(in.cell_plus[i]);
+          const std::uint8_t *n  = &in.nodes[4 * std::size_t(i)];
+          bool                ok = true;
+          for (unsigned int d = 0; d < 2; ++d)
+            ok = ok &&
+                 received[m + 2 * n[0] + d] == received[p + 2 * n[2] + d] &&
+                 received[m + 2 * n[1] + d] == received[p + 2 * n[3] + d];
+          matched += ok;
+        }
+
+    const auto sum = [this](auto value) {
+      return Utilities::MPI::sum(value, comm);
+    };
+    const unsigned long cells =
+      sum(static_cast<unsigned long>(offline.cells.n_owned));
+    const unsigned long ghosts =
+      sum(static_cast<unsigned long>(offline.cells.n_ghost));
+    const double        total_area = sum(area);
+    const unsigned long seen = sum(partition), ok = sum(matched);
+    pcout << std::setprecision(12)
+          << "Distributed: " << Utilities::MPI::n_mpi_processes(comm)
+          << " rank(s), " << cells << " cells, " << ghosts
+          << " ghost cells, area = " << total_area << " m^2\n";
+    interfaces.print_summary(pcout.get_stream(), comm);
+    pcout << "Partition: " << discretization->n_partition_faces()
+          << " faces between ranks, seen " << seen
+          << " times (from both sides), " << ok
+          << " matched through the ghost exchange\n";
+  }
+
+  void
+  TimeLoop::check_finite() const
+  {
+    // A diverging run ends with a message, never with NaN output: a particle
+    // speed above c_p means strains of order one, far outside small strain.
+    double      largest = 0;
+    const auto &v       = integrator->velocity();
+    for (std::size_t k = 0;
+         k < core::dofs_per_cell * std::size_t(offline.cells.n_owned);
+         ++k)
+      largest = std::max(largest, std::abs(v[k]));
+    largest = Utilities::MPI::max(largest, comm);
+    if (!(largest < material.c_p))
+      throw InputError(
+        "The solution diverged before t = " +
+        format_number(integrator->time()) + " s (step " +
+        std::to_string(integrator->step_number()) +
+        "), with a particle speed of " + format_number(largest) +
+        " m/s: the time step is above the stable limit or the coupling is not coercive "
+        "(raise Interfaces/interior penalty/Penalty parameter, lower Time/CFL number).");
+  }
+
+  void
+  TimeLoop::output()
+  {
+    check_finite();
+    std::string line;
+    {
+      TimerOutput::Scope scope(*timer, "output");
+      line = postprocessors.execute(*view);
+    }
+    // Progress: wall time so far and the estimated time to the end.
+    const double t    = integrator->time();
+    const double wall = wall_clock() - loop_wall_start;
+    const double remaining =
+      t > 0 ? wall * (time_parameters.end_time - t) / t : 0.0;
+    pcout << std::setprecision(5) << "t = " << std::setw(10) << t << " s, step "
+          << std::setw(7) << integrator->step_number() << std::setprecision(3)
+          << " (wall " << wall << " s, ETA " << std::max(remaining, 0.0)
+          << " s)" << std::setprecision(5) << (line.empty() ? "" : ": ") << line
+          << std::endl; // flushed: a log under nohup shows a live run
+  }
+
+  void
+  TimeLoop::run()
+  {
+    timer = std::make_unique<TimerOutput>(comm,
+                                          pcout,
+                                          TimerOutput::never,
+                                          TimerOutput::wall_times);
+    try
+      {
+        setup();
+        const double interval    = postprocessors.interval();
+        const double dt          = integrator->time_step();
+        double       next_output = 0;
+        const auto   due         = [&]() {
+          return integrator->time() >= next_output - 1e-6 * dt;
+        };
+        loop_wall_start = wall_clock();
+        output();
+        next_output += interval;
+        // No barrier, timer scope or allocation per step: the steps are
+        // timed by the clock around the loop.
+        double step_seconds = 0;
+        while (!integrator->finished())
+          {
+            const double start = wall_clock();
+            integrator->step();
+            step_seconds += wall_clock() - start;
+            postprocessors.after_step(*view);
+            if (due() || integrator->finished())
+              {
+                output();
+                while (due())
+                  next_output += (interval > 0 ? interval : dt);
+              }
+          }
+        const double loop_seconds = wall_clock() - loop_wall_start;
+        postprocessors.finalize(*view);
+        print_figures(loop_seconds);
+        pcout << std::setprecision(4)
+              << "Time steps: " << integrator->step_number() << " in "
+              << step_seconds << " s wall (rank 0)\n";
+      }
+    catch (const InputError &)
+      {
+        // Every rank sees the same input error: finish the timer collectively
+        // and quietly before the error reaches main().
+        timer.reset();
+        throw;
+      }
+    timer->print_wall_time_statistics(comm);
+  }
+
+  void
+  TimeLoop::print_figures(const double seconds) const
+  {
+    const double cells =
+      Utilities::MPI::sum(static_cast<double>(offline.cells.n_owned), comm);
+    rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    const double resident =
+      Utilities::MPI::sum(double(usage.ru_maxrss) * 1024.0, comm);
+    const double offline_bytes =
+      Utilities::MPI::sum(double(offline.memory_bytes()), comm);
+    const double state_bytes = Utilities::MPI::sum(
+      3.0 * sizeof(double) * integrator->displacement().size(), comm);
+    const double streamed = Utilities::MPI::sum(
+      double(op->streamed_bytes() + interfaces.streamed_bytes()), comm);
+    const unsigned long steps = integrator->step_number();
+    pcout << std::setprecision(4) << "Done: " << steps << " steps in "
+          << seconds << " s wall, "
+          << (seconds > 0 ? cells * steps / seconds : 0.0)
+          << " element-steps/s\n"
+          << "Memory: peak resident " << resident / 1e6
+          << " MB over all ranks (" << resident / cells
+          << " bytes/cell); offline data " << offline_bytes / cells
+          << " bytes/cell, state u, v, f " << state_bytes / cells
+          << " bytes/cell\n"
+          << "Streamed per step (estimate from the array sizes): "
+          << streamed / cells << " bytes/cell\n";
+  }
+} // namespace fracas
