@@ -70,6 +70,7 @@ namespace fracas
         discretization->scale_lengths(length_scale);
       }
     interfaces.parse_parameters(prm, r0);
+    discretization->set_fault_on_one_rank(interfaces.fault_on_one_rank());
     boundary_parameters.parse(prm);
     damping.parse(prm, r0);
     initial_conditions.parse(prm);

@@ -240,14 +240,15 @@ gtest_discover_tests(laws_test TEST_PREFIX "laws/")
 set(TPV3_REFERENCE ${CMAKE_CURRENT_SOURCE_DIR}/data/tpv3-2d)
 set(TPV3_PRM ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm)
 set(COMPARE ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tpv3_compare.py)
-# h = 100 m on the fault, SIPG bulk, penalty fault (elastic loading 100 E/h),
-# 2 ranks, ~25 s. Measured (issue 7): rupture-time RMS interpolated 0.71 / 0.77 %
-# (x > 0 / x < 0), t_slip_rate 0.69 / 0.75 %, at the own points 0.92 / 1.00 %,
-# zigzag 38 / 41 ms, symmetry 0.0129 s; stations 3-12 km: slip-rate RMS <= 5.74 %,
-# slip RMS <= 2.70 %, peak slip rate -6.6 / -0.8 / -1.2 / -2.5 %. The limits are
-# about 20 % above (the peak slip rate: 8 %, so that 20 % too low fails).
-set(TPV3_LIMITS --max-rupture-rms 0.93 --max-rate-time-rms 0.9 --max-points-rms 1.2 --max-zigzag 0.05
-  --max-symmetry-rms 0.016 --max-rate-rms 6.9 --max-slip-rms 3.3 --max-peak-rate-error 8)
+# h = 100 m on the fault, SIPG bulk, split-node fault (one point per fault
+# vertex), 2 ranks, ~8 s. Compared over the propagation stretch 1.5 < |x| <
+# 15 km. Measured (issue 8): rupture-time RMS interpolated 0.36 / 0.40 %
+# (x > 0 / x < 0), t_slip_rate 0.47 / 0.51 %, at the own points 0.35 / 0.40 %,
+# zigzag 2.2 / 2.3 ms, symmetry 0.0028 s; stations 3-12 km: slip-rate RMS
+# <= 6.5 %, slip RMS <= 2.3 %, peak slip rate -2.1 / +4.1 / +10.1 / +5.4 %.
+# The limits are about 20 % above (so that a slip rate 20 % too low fails).
+set(TPV3_LIMITS --x-min-km 1.5 --max-rupture-rms 0.48 --max-rate-time-rms 0.62 --max-points-rms 0.48
+  --max-zigzag 0.003 --max-symmetry-rms 0.0035 --max-rate-rms 7.8 --max-slip-rms 2.75 --max-peak-rate-error 12)
 fracas_run(fault/tpv3-2d-run output-tpv3-2d ${MPI2} ${FRACAS} ${TPV3_PRM} --output output-tpv3-2d)
 set_tests_properties(fault/tpv3-2d-run PROPERTIES PROCESSORS 2)
 fracas_check(fault/tpv3-2d fault/tpv3-2d-run ${COMPARE} output-tpv3-2d ${TPV3_REFERENCE} ${TPV3_LIMITS})
@@ -269,10 +270,11 @@ tpv3_must_fail(on-missing-reference-station "missing file .*station_x09km.csv"
   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/perturb_output.py ${TPV3_REFERENCE} perturbed-reference
   drop-file station_x09km.csv --next ${COMPARE} output-tpv3-2d perturbed-reference ${TPV3_LIMITS})
 
-# TPV3 at 200 m (the verification scene's resolution, no damping), 12 s, on 1
-# and 2 ranks: the same rupture times to 1e-9 s; the energy balance closes
-# (residual measured 6.4e-6); the frictional work at every point that slid
-# beyond D_c equals the slip-weakening integral (measured worst 1.5e-3).
+# TPV3 at 200 m (no damping), 12 s, on 1 and 2 ranks: the same rupture times
+# to 1e-9 s; the energy balance closes (residual measured 7.3e-5, the
+# leapfrog's O(dt^2) term at the split-node fault's 3x larger step); the
+# frictional work at every point that slid beyond D_c equals the
+# slip-weakening integral (measured worst 4.9e-5 over 149 points).
 set(TPV3_200 ${TPV3_PRM} --set "Mesh/Rectangle/Fault element size=200"
   --set "Postprocessors/List of postprocessors=fault, energy")
 fracas_run(fault/tpv3-200m-1-rank output-tpv3-200m-1 ${FRACAS} ${TPV3_200} --output output-tpv3-200m-1)
@@ -285,7 +287,7 @@ fracas_check(fault/energy-balance-with-rupture fault/tpv3-200m-1-rank ${CHECK} c
   --columns energy_balance_residual --abs --use-max --rtol 1e-4 output-tpv3-200m-1)
 fracas_check(fault/frictional-work fault/tpv3-200m-2-ranks ${Python3_EXECUTABLE}
   ${CMAKE_CURRENT_SOURCE_DIR}/frictional_work_check.py output-tpv3-200m-2 --static 0.677 --dynamic 0.525
-  --critical-slip 0.4 --normal-stress=-120e6 --rtol 0.01 --min-points 250)
+  --critical-slip 0.4 --normal-stress=-120e6 --rtol 0.01 --min-points 140)
 # The check itself: it passes a correct law and fails a sign error, an energy source, half the work.
 fracas_test(unit/frictional-work-check ${Python3_EXECUTABLE}
   ${CMAKE_CURRENT_SOURCE_DIR}/unit/frictional_work_check_test.py -v)
@@ -296,23 +298,30 @@ fracas_test(fault/depth-model-r0-units ${CHECK} figures --expected ${CMAKE_CURRE
   --select "^(Mesh:|Mesh check: fault|Interfaces|Initial stress|Depth model)" --rtol 1e-6 --atol 1e-9
   -- ${FRACAS} ${CMAKE_CURRENT_SOURCE_DIR}/depth-r0.prm --output output-depth-r0)
 
-# The paper's nucleation at 2 km, S = 0.7 (h = 0.2 R_0, 5 s): the weak patch
-# and the smooth weak patch (L = 3000 m > the Griffith length 2486 m) both
-# nucleate and the rupture runs away. Both fronts are bracketed at 4 and 5 s
-# within 10 % of the positions measured in issue 7 (weak patch 2916 / 6019 m,
-# smooth 4109 / 7691 m; the fronts move in steps of one element, 239 m), and
-# their mean speed over [3, 4] s, while the crack is still a few L_c long, is
-# below c_s = 3333 m/s (measured 1194 / 2011 m/s).
-set(NUCLEATION_FRONTS_weak-patch "4:2916,5:6019")
-set(NUCLEATION_FRONTS_smooth-weak-patch "4:4109,5:7691")
+# The paper's nucleation at 2 km, S = 0.7 (h = 0.2 R_0): the weak patch and
+# the smooth weak patch (L = 3000 m > the Griffith length 2486 m; as in an
+# independent spectral-element run, a patch of that length is marginal: the
+# step patch grows slowly and runs away after ~4.5 s) both nucleate and the
+# rupture runs away. Both fronts are bracketed at two times within 10 % of
+# the positions measured in issue 8 (step: 3820 / 7282 m at 6 / 7 s; smooth:
+# 4298 / 8118 m at 4 / 5 s; the fronts move in steps of one element, 239 m),
+# and their mean speed over the second before the first bracket, while the
+# crack is still a few L_c long, is below c_s = 3333 m/s (measured 1910 /
+# 2149 m/s).
+set(NUCLEATION_END_weak-patch 7)
+set(NUCLEATION_FRONTS_weak-patch "6:3820,7:7282")
+set(NUCLEATION_SUBSHEAR_weak-patch "5:6")
+set(NUCLEATION_END_smooth-weak-patch 5)
+set(NUCLEATION_FRONTS_smooth-weak-patch "4:4298,5:8118")
+set(NUCLEATION_SUBSHEAR_smooth-weak-patch "3:4")
 foreach(model "weak patch" "smooth weak patch")
   string(REPLACE " " "-" tag ${model})
   fracas_test(fault/nucleation-${tag} ${CMAKE_COMMAND} -DFRACAS=${FRACAS}
     -DCHECK=${Python3_EXECUTABLE}$<SEMICOLON>${CMAKE_CURRENT_SOURCE_DIR}/check.py
     -DPRM=${CMAKE_SOURCE_DIR}/prm/depth-2km-S0.7-no-damage.prm -DOUT=output-nucleation-${tag}
     "-DCOUPLING=interior penalty"
-    "-DEXTRA=--set$<SEMICOLON>Mesh/Rectangle/Fault element size=0.2$<SEMICOLON>--set$<SEMICOLON>Time/End time=5$<SEMICOLON>--set$<SEMICOLON>Output/Interval=0.5$<SEMICOLON>--set$<SEMICOLON>Interfaces/slip weakening/Nucleation/Model=${model}$<SEMICOLON>--set$<SEMICOLON>Interfaces/slip weakening/Nucleation/${model}/Length=3000"
-    "-DCHECK_ARGS=front$<SEMICOLON>--at$<SEMICOLON>${NUCLEATION_FRONTS_${tag}}$<SEMICOLON>--rtol$<SEMICOLON>0.1$<SEMICOLON>--below-speed$<SEMICOLON>3333$<SEMICOLON>--over$<SEMICOLON>3:4"
+    "-DEXTRA=--set$<SEMICOLON>Mesh/Rectangle/Fault element size=0.2$<SEMICOLON>--set$<SEMICOLON>Time/End time=${NUCLEATION_END_${tag}}$<SEMICOLON>--set$<SEMICOLON>Output/Interval=0.5$<SEMICOLON>--set$<SEMICOLON>Interfaces/slip weakening/Nucleation/Model=${model}$<SEMICOLON>--set$<SEMICOLON>Interfaces/slip weakening/Nucleation/${model}/Length=3000"
+    "-DCHECK_ARGS=front$<SEMICOLON>--at$<SEMICOLON>${NUCLEATION_FRONTS_${tag}}$<SEMICOLON>--rtol$<SEMICOLON>0.1$<SEMICOLON>--below-speed$<SEMICOLON>3333$<SEMICOLON>--over$<SEMICOLON>${NUCLEATION_SUBSHEAR_${tag}}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
 endforeach()
 

@@ -3,9 +3,11 @@
 
 tpv3_compare.py OUTPUT_DIR REFERENCE_DIR [limits...]
 
-What is compared, and counted (each side of the hypocentre, 0-15 km):
+What is compared, and counted (each side of the hypocentre):
 - rupture times t_peak_strength (against the reference's t_tau) and
-  t_slip_rate (against t_r), interpolated linearly onto the reference nodes
+  t_slip_rate (against t_r) over --x-min-km < |x| < --x-max-km (the
+  propagation stretch: beyond the nucleation patch, where both are 0 by
+  construction, up to the barrier), interpolated linearly onto the reference nodes
   (RMS in % of the reference's mean t_tau);
 - the same at the run's own fault points, with no interpolation of the run
   (the dense reference is interpolated there instead), and the zigzag: the
@@ -91,9 +93,15 @@ def misfits(points, reference_x, reference_t, sign):
     return [interpolate(xs, ts, sign * x) - t for x, t in zip(reference_x, reference_t)]
 
 
-def own_point_misfits(points, reference_x, reference_t, sign, x_max):
+def in_range(a, x):
+    """x in the compared stretch: beyond the nucleation patch (where both times are 0 by
+    construction, and a point that straddles its edge cannot match either), up to the barrier."""
+    return 1000 * a.x_min_km < x < 1000 * a.x_max_km if a.x_min_km > 0 else 0 <= x < 1000 * a.x_max_km
+
+
+def own_point_misfits(points, reference_x, reference_t, sign, a):
     """At the run's own points on one side (reference interpolated), in order of |x|."""
-    rows = sorted((abs(x), t) for x, t in points if sign * x >= 0 and abs(x) <= x_max)
+    rows = sorted((abs(x), t) for x, t in points if sign * x >= 0 and in_range(a, abs(x)))
     return [(x, t - interpolate(reference_x, reference_t, x)) for x, t in rows]
 
 
@@ -108,15 +116,15 @@ def count_missing(report, label, values, max_missing):
 def compare_rupture_times(a, report, mean_time):
     ours = read_csv(os.path.join(a.output, "fault", "rupture_time.csv"), ["x", "t_peak_strength", "t_slip_rate"])
     ref = read_csv(os.path.join(a.reference, "rupture_time.csv"), ["x_m", "t_r_s", "t_tau_s"])
-    x_max = 1000 * a.x_max_km
-    nodes = [(x, tr, tt) for x, tr, tt in zip(ref["x_m"], ref["t_r_s"], ref["t_tau_s"]) if 0 <= x <= x_max]
+    x_min, x_max = 1000 * a.x_min_km, 1000 * a.x_max_km
+    nodes = [(x, tr, tt) for x, tr, tt in zip(ref["x_m"], ref["t_r_s"], ref["t_tau_s"]) if in_range(a, x)]
     rx = [n[0] for n in nodes]
     worst = {"interpolated": 0.0, "rate": 0.0, "points": 0.0, "zigzag": 0.0}
     for column, ref_column, key in (("t_peak_strength", 2, "interpolated"), ("t_slip_rate", 1, "rate")):
         points = sorted(zip(ours["x"], ours[column]))
         rt = [n[ref_column] for n in nodes]
         for side, sign in (("x>0", 1), ("x<0", -1)):
-            d = count_missing(report, f"{column} on {side}, reference nodes 0-{a.x_max_km:g} km",
+            d = count_missing(report, f"{column} on {side}, reference nodes {a.x_min_km:g}-{a.x_max_km:g} km",
                               misfits(points, rx, rt, sign), a.max_missing)
             value = 100 * rms(d) / mean_time
             report.figure(f"rupture_time_rms_{column}_{side}", value, "%",
@@ -124,7 +132,7 @@ def compare_rupture_times(a, report, mean_time):
             worst[key] = max(worst[key], value)
             if column != "t_peak_strength":
                 continue
-            at_points = own_point_misfits(points, rx, rt, sign, x_max)
+            at_points = own_point_misfits(points, rx, rt, sign, a)
             d_own = count_missing(report, f"{column} on {side}, own fault points",
                                   [m for _, m in at_points], a.max_missing)
             value = 100 * rms(d_own) / mean_time
@@ -141,8 +149,9 @@ def compare_rupture_times(a, report, mean_time):
     # Symmetry at the own points of x > 0: t(x) - t(-x), the run interpolated at -x.
     points = sorted(zip(ours["x"], ours["t_peak_strength"]))
     xs, ts = [p[0] for p in points], [p[1] for p in points]
-    sym = count_missing(report, "symmetry t(x) - t(-x), own points 0-15 km",
-                        [t - interpolate(xs, ts, -x) for x, t in points if 0 < x <= x_max], a.max_missing)
+    sym = count_missing(report, f"symmetry t(x) - t(-x), own points {a.x_min_km:g}-{a.x_max_km:g} km",
+                        [t - interpolate(xs, ts, -x) for x, t in points if x > 0 and in_range(a, x)],
+                        a.max_missing)
     symmetry = rms(sym)
     report.figure("rupture_time_symmetry_rms", symmetry, "s")
     report.limit("rupture-time RMS (t_peak_strength, interpolated, worse side)", worst["interpolated"],
@@ -201,7 +210,9 @@ def main():
     p.add_argument("--max-slip-rms", type=float, default=inf, help="[%% of the final slip]")
     p.add_argument("--max-peak-rate-error", type=float, default=inf, help="|error| of the peak slip rate [%%]")
     p.add_argument("--max-missing", type=float, default=0.01, help="fraction of compared points without a value")
-    p.add_argument("--x-max-km", type=float, default=15.0)
+    p.add_argument("--x-min-km", type=float, default=0.0,
+                   help="compare beyond this |x| (exclusive; the nucleation patch's half-length)")
+    p.add_argument("--x-max-km", type=float, default=15.0, help="up to this |x| (exclusive; the barrier)")
     p.add_argument("--stations", default="3,6,9,12", help="km, comma-separated")
     a = p.parse_args()
     a.stations = [float(s) for s in a.stations.split(",")]
@@ -210,7 +221,8 @@ def main():
         ref = read_csv(os.path.join(a.reference, "rupture_time.csv"), ["x_m", "t_tau_s"])
         taus = [t for x, t in zip(ref["x_m"], ref["t_tau_s"]) if 0 <= x <= 1000 * a.x_max_km]
         mean_time = sum(taus) / len(taus)
-        print(f"mean reference rupture time (0-{a.x_max_km:g} km, {len(taus)} nodes): {mean_time:.4f} s")
+        print(f"mean reference rupture time (0-{a.x_max_km:g} km, {len(taus)} nodes, the unit of the RMS): "
+              f"{mean_time:.4f} s; compared over {a.x_min_km:g} < |x| < {a.x_max_km:g} km")
         compare_rupture_times(a, report, mean_time)
         compare_stations(a, report)
     except CompareError as e:

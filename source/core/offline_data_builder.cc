@@ -353,12 +353,96 @@ namespace fracas::core
         const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
         for (unsigned int q = 0; q < n_per_interface; ++q)
           {
+            points.interface_point.push_back(points.x.size());
             points.x.push_back((1 - s[q]) * xm[2 * nodes[0]] +
                                s[q] * xm[2 * nodes[1]]);
             points.y.push_back((1 - s[q]) * xm[2 * nodes[0] + 1] +
                                s[q] * xm[2 * nodes[1] + 1]);
             points.weight.push_back(w[q] * in.length[i]);
+            points.nx.push_back(in.normal[2 * std::size_t(i)]);
+            points.ny.push_back(in.normal[2 * std::size_t(i) + 1]);
+            points.reported.push_back(in.owned[i] & 1);
           }
+      }
+  }
+
+  void
+  add_vertex_point_geometry(OfflineData &data, const InterfaceClass c)
+  {
+    const Interfaces  &in     = data.interfaces;
+    PointGeometry     &points = data.points[static_cast<unsigned>(c)];
+    const unsigned int k      = static_cast<unsigned>(c);
+    points                    = PointGeometry();
+    points.at_vertices        = true;
+    points.n_per_interface    = 2;
+    points.s[1]               = 1;
+    points.w[0] = points.w[1] = 0.5;
+    struct Copy
+    {
+      std::uint32_t cell;
+      std::uint8_t  node, plus;
+    };
+    struct Vertex
+    {
+      double            weight = 0, nx = 0, ny = 0;
+      std::vector<Copy> copies;
+    };
+    std::map<std::pair<double, double>, Vertex> vertices;
+    for (std::uint32_t i = in.begin[k]; i < in.begin[k + 1]; ++i)
+      {
+        AssertThrow(in.owned[i] == 3,
+                    ExcMessage(
+                      "A split-node interface has a cell on another rank."));
+        const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
+        const double       *xm =
+          &data.cells.coordinates[6 * std::size_t(in.cell_minus[i])];
+        const double nx = in.normal[2 * std::size_t(i)],
+                     ny = in.normal[2 * std::size_t(i) + 1];
+        for (unsigned int end = 0; end < 2; ++end)
+          {
+            Vertex &v = vertices[{xm[2 * nodes[end]], xm[2 * nodes[end] + 1]}];
+            // The sides are geometric: the first edge's normal orients the
+            // vertex, an edge whose minus cell lies on the other side swaps.
+            const bool   swap = (v.nx * nx + v.ny * ny) < 0;
+            const double sign = swap ? -1.0 : 1.0;
+            v.weight += 0.5 * in.length[i];
+            v.nx += sign * 0.5 * in.length[i] * nx;
+            v.ny += sign * 0.5 * in.length[i] * ny;
+            v.copies.push_back(
+              {in.cell_minus[i], nodes[end], std::uint8_t(swap ? 1 : 0)});
+            v.copies.push_back(
+              {in.cell_plus[i], nodes[2 + end], std::uint8_t(swap ? 0 : 1)});
+          }
+      }
+    std::map<std::pair<double, double>, std::uint32_t> index;
+    points.copy_begin.push_back(0);
+    for (const auto &[xy, v] : vertices)
+      {
+        index[xy] = points.x.size();
+        points.x.push_back(xy.first);
+        points.y.push_back(xy.second);
+        points.weight.push_back(v.weight);
+        const double norm = std::hypot(v.nx, v.ny);
+        points.nx.push_back(v.nx / norm);
+        points.ny.push_back(v.ny / norm);
+        points.reported.push_back(1);
+        for (const Copy &copy : v.copies)
+          {
+            points.copy_cell.push_back(copy.cell);
+            points.copy_dof.push_back(6 * std::size_t(copy.cell) +
+                                      2 * copy.node);
+            points.copy_plus.push_back(copy.plus);
+          }
+        points.copy_begin.push_back(points.copy_cell.size());
+      }
+    for (std::uint32_t i = in.begin[k]; i < in.begin[k + 1]; ++i)
+      {
+        const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
+        const double       *xm =
+          &data.cells.coordinates[6 * std::size_t(in.cell_minus[i])];
+        for (unsigned int end = 0; end < 2; ++end)
+          points.interface_point.push_back(
+            index.at({xm[2 * nodes[end]], xm[2 * nodes[end] + 1]}));
       }
   }
 } // namespace fracas::core

@@ -111,10 +111,17 @@ namespace fracas::core
                         data.cells.n_total(),
                         u.data(),
                         stress.data());
-    couplings.add_forces(
-      {u.data(), stress.empty() ? nullptr : stress.data(), time}, f.data());
+    // The interfaces last: a split-node fault needs every other force on its
+    // nodes.
     boundary.add_penalty_forces(u.data(), f.data());
     source.add_force(time, f.data());
+    couplings.add_forces({u.data(),
+                          stress.empty() ? nullptr : stress.data(),
+                          time,
+                          v.data(),
+                          inverse_mass.data(),
+                          2 * half_step},
+                         f.data());
   }
 
   namespace

@@ -176,7 +176,9 @@ namespace fracas::interfaces
           setup.process_zone_size = r0;
           setup.batch             = {offline.interfaces.begin[k],
                                      offline.interfaces.begin[k + 1]};
-          if (c != core::InterfaceClass::glue)
+          if (c != core::InterfaceClass::glue && laws[k]->split_nodes())
+            core::add_vertex_point_geometry(offline, c);
+          else if (c != core::InterfaceClass::glue)
             core::add_point_geometry(offline,
                                      c,
                                      setup.quadrature.n,
@@ -195,6 +197,15 @@ namespace fracas::interfaces
   }
 
   bool
+  InterfaceSystem::fault_on_one_rank() const
+  {
+    for (const auto &l : laws)
+      if (l && l->split_nodes())
+        return true;
+    return false;
+  }
+
+  bool
   InterfaceSystem::needs_cell_stress() const
   {
     for (const auto &l : laws)
@@ -206,9 +217,11 @@ namespace fracas::interfaces
   void
   InterfaceSystem::add_forces(const ForceInput &input, double *force) const
   {
-    for (const auto &l : laws)
-      if (l)
-        l->add_forces(input, force);
+    // Glue, breakable, then the fault: a split-node fault needs every other
+    // force on its nodes.
+    for (unsigned int k = core::n_interface_classes; k-- > 0;)
+      if (laws[k])
+        laws[k]->add_forces(input, force);
   }
 
   void

@@ -194,6 +194,17 @@ namespace fracas::interfaces
                         Patterns::Anything(),
                         "D_c(x, y) [m], a muparser expression (> 0).");
       prm.declare_entry(
+        "Traction",
+        "split nodes",
+        Patterns::Selection("elastic loading|split nodes"),
+        "How the fault's traction is found: `elastic loading' (FDEM: stiff springs "
+        "k = factor E / h before slip, a penalty contact; any point placement) or "
+        "`split nodes' (traction at split nodes, as SEM2DPACK and FD rupture codes: "
+        "one point per fault vertex, the node copies of each side tied together, and the "
+        "traction that keeps the pair stuck and closed over the next step, capped by the "
+        "strength; no spring compliance and no time-step limit; Point placement does not "
+        "apply; the fault's cells are kept on one rank).");
+      prm.declare_entry(
         "Elastic loading factor",
         "100",
         Patterns::Double(1e-3, 1e8),
@@ -226,6 +237,7 @@ namespace fracas::interfaces
           *target = prm.get(name);
           parse_function(path + name, *target, 1.0);
         }
+      split          = prm.get("Traction") == "split nodes";
       loading_factor = prm.get_double("Elastic loading factor");
       threshold      = prm.get_double("Slip rate threshold");
       prm.enter_subsection("Nucleation");
@@ -301,27 +313,47 @@ namespace fracas::interfaces
       time_peak.assign(n, std::numeric_limits<double>::quiet_NaN());
       time_rate.assign(n, std::numeric_limits<double>::quiet_NaN());
       states.assign(n, laws::FaultPointState());
+      split_states.assign(split ? n : 0, laws::SplitNodeState());
       const core::Interfaces &in     = setup.data->interfaces;
       const double            youngs = setup.material.youngs_modulus();
       for (std::size_t p = 0; p < n; ++p)
         {
-          const std::uint32_t i =
-            setup.batch.begin + p / points->n_per_interface;
-          const dealii::Point<2> x(points->x[p], points->y[p]);
-          stiffness[p]     = loading_factor * youngs / in.size[i];
-          friction_s[p]    = fs.value(x);
-          friction_d[p]    = fd.value(x);
-          critical_slip[p] = dc.value(x);
-          if (!(critical_slip[p] > 0))
-            throw InputError(
-              "Interfaces/slip weakening/Critical slip distance: must be > 0, is " +
-              format_number(critical_slip[p]) +
-              " m at x = " + format_number(x[0]) + " m.");
-          nucleation->apply(x[0],
-                            frame.sigma_n0[p],
-                            frame.tau0[p],
-                            friction_s[p],
-                            friction_d[p]);
+          if (!split)
+            stiffness[p] =
+              loading_factor * youngs /
+              in.size[setup.batch.begin + p / points->n_per_interface];
+          // A Gauss point samples the parameters; a vertex point stands for
+          // the stretch of fault around it and takes their average over it
+          // (so a patch edge between two vertices is not moved to one of
+          // them): 8 samples along the tangent.
+          const unsigned int n_samples = points->at_vertices ? 8 : 1;
+          const double       tx = points->ny[p], ty = -points->nx[p];
+          double             sum[4] = {0, 0, 0, 0};
+          for (unsigned int k = 0; k < n_samples; ++k)
+            {
+              const double offset =
+                points->at_vertices ?
+                  ((k + 0.5) / n_samples - 0.5) * points->weight[p] :
+                  0.0;
+              const dealii::Point<2> x(points->x[p] + offset * tx,
+                                       points->y[p] + offset * ty);
+              double f_s = fs.value(x), f_d = fd.value(x), tau = frame.tau0[p];
+              const double d_c = dc.value(x);
+              if (!(d_c > 0))
+                throw InputError(
+                  "Interfaces/slip weakening/Critical slip distance: must be > 0, is " +
+                  format_number(d_c) + " m at x = " + format_number(x[0]) +
+                  " m.");
+              nucleation->apply(x[0], frame.sigma_n0[p], tau, f_s, f_d);
+              sum[0] += f_s;
+              sum[1] += f_d;
+              sum[2] += d_c;
+              sum[3] += tau;
+            }
+          friction_s[p]    = sum[0] / n_samples;
+          friction_d[p]    = sum[1] / n_samples;
+          critical_slip[p] = sum[2] / n_samples;
+          frame.tau0[p]    = sum[3] / n_samples;
           peak_strength[p] = friction_s[p] * std::max(0.0, -frame.sigma_n0[p]);
         }
       add_field("slip", &slip);
@@ -335,7 +367,37 @@ namespace fracas::interfaces
     std::array<double, 2>
     initial_stiffness(const std::size_t p) const
     {
-      return {{stiffness[p], stiffness[p]}};
+      // Split nodes: no spring (the pairs stuck together only add mass).
+      return split ? std::array<double, 2>{{0.0, 0.0}} :
+                     std::array<double, 2>{{stiffness[p], stiffness[p]}};
+    }
+
+    bool
+    split_nodes() const override
+    {
+      return split;
+    }
+
+    template <bool energy>
+    PointTraction
+    split_point(const std::size_t p,
+                const double      trial_normal,
+                const double      trial_shear,
+                const double,
+                const double tangential_jump)
+    {
+      const laws::SlipWeakening friction{friction_s[p],
+                                         friction_d[p],
+                                         critical_slip[p]};
+      const laws::FaultTraction t = laws::split_node_traction(
+        friction, trial_normal, trial_shear, tangential_jump, split_states[p]);
+      // The output's slip is the whole tangential jump (no spring).
+      states[p].plastic_slip = tangential_jump;
+      states[p].slip_path    = split_states[p].slip_path;
+      if constexpr (energy)
+        account(p, t);
+      record(p, t);
+      return {t.normal, t.shear};
     }
 
     void
@@ -441,6 +503,7 @@ namespace fracas::interfaces
     }
 
     std::string                 fs_expression, fd_expression, dc_expression;
+    bool                        split          = false;
     double                      loading_factor = 100, threshold = 1e-3;
     std::unique_ptr<Nucleation> nucleation;
     // Per point, written once:
@@ -448,6 +511,7 @@ namespace fracas::interfaces
       peak_strength;
     // Per point, every step:
     std::vector<laws::FaultPointState> states;
+    std::vector<laws::SplitNodeState>  split_states; ///< with split nodes
     std::vector<double> slip, slip_rate, slip_path, previous_slip;
     // Per point, once (NaN until reached):
     std::vector<double> time_peak, time_rate;

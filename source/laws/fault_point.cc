@@ -47,4 +47,29 @@ namespace fracas::laws
     t.sliding = true;
     return t;
   }
+
+  FaultTraction
+  split_node_traction(const SlipWeakening &friction,
+                      const double         trial_normal,
+                      const double         trial_shear,
+                      const double         slip,
+                      SplitNodeState      &state)
+  {
+    state.slip_path += std::abs(slip - state.slip);
+    state.slip = slip;
+    FaultTraction t;
+    t.trial = trial_shear;
+    if (trial_normal >= 0)
+      return t; // open: free faces (the slip keeps counting)
+    t.normal              = trial_normal;
+    const double strength = friction.strength(state.slip_path, trial_normal);
+    if (std::abs(trial_shear) <= strength)
+      {
+        t.shear = trial_shear; // stuck
+        return t;
+      }
+    t.shear   = trial_shear > 0 ? strength : -strength;
+    t.sliding = true;
+    return t;
+  }
 } // namespace fracas::laws

@@ -7,8 +7,10 @@
 #include <fracas/base/parameters.h>
 #include <fracas/mesh/discretization.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
+#include <map>
 #include <ostream>
 
 namespace fracas::mesh
@@ -244,6 +246,36 @@ namespace fracas::mesh
           }
     }
 
+    /**
+     * Puts every cell with a fault edge on one rank (the one that had most
+     * of them): split-node faults tie the node copies of neighbouring fault
+     * cells and need the whole force on them.
+     */
+    void
+    keep_fault_cells_together(Triangulation<2> &tria)
+    {
+      std::map<types::subdomain_id, unsigned long>        count;
+      std::vector<Triangulation<2>::active_cell_iterator> fault_cells;
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (!cell->at_boundary(f) &&
+              cell->face(f)->manifold_id() == face_tag::fault)
+            {
+              fault_cells.push_back(cell);
+              ++count[cell->subdomain_id()];
+            }
+      if (count.empty())
+        return;
+      const auto most = std::max_element(count.begin(),
+                                         count.end(),
+                                         [](const auto &a, const auto &b) {
+                                           return a.second < b.second;
+                                         })
+                          ->first;
+      for (auto &cell : fault_cells)
+        cell->set_subdomain_id(most);
+    }
+
     unsigned long
     count_partition_faces(const Triangulation<2> &tria)
     {
@@ -319,6 +351,8 @@ namespace fracas::mesh
         GridTools::partition_triangulation(n_ranks,
                                            serial,
                                            SparsityTools::Partitioner::metis);
+        if (fault_on_one_rank)
+          keep_fault_cells_together(serial);
         partition_faces = count_partition_faces(serial);
         seconds[3]      = clock.lap();
       };

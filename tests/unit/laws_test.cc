@@ -99,3 +99,38 @@ TEST(DepthStress, TenKilometres)
   EXPECT_NEAR(s.critical_slip, 0.090, 0.0005);
   EXPECT_NEAR(s.r0, 47.8, 0.05);
 }
+
+TEST(SplitNode, SticksBelowTheStrength)
+{
+  SplitNodeState state;
+  const auto     t = split_node_traction(tpv3, sigma_n0, 75e6, 0.0, state);
+  EXPECT_DOUBLE_EQ(t.normal, sigma_n0);
+  EXPECT_DOUBLE_EQ(t.shear, 75e6); // the trial: the pair stays stuck
+  EXPECT_FALSE(t.sliding);
+}
+
+TEST(SplitNode, CapsAtTheWeakenedStrength)
+{
+  SplitNodeState state;
+  auto           t = split_node_traction(tpv3, sigma_n0, 90e6, 0.0, state);
+  EXPECT_NEAR(t.shear, 81.24e6, 1e-3); // the peak
+  EXPECT_TRUE(t.sliding);
+  EXPECT_DOUBLE_EQ(t.trial, 90e6);
+  t = split_node_traction(tpv3, sigma_n0, 90e6, 0.2, state);
+  EXPECT_NEAR(t.shear, 0.601 * 120e6, 1e-3); // halfway to D_c
+  t = split_node_traction(tpv3, sigma_n0, -90e6, 0.1, state);
+  EXPECT_NEAR(state.slip_path, 0.3, 1e-15); // the path counts the reversal
+  EXPECT_NEAR(t.shear, -(0.677 - 0.152 * 0.75) * 120e6, 1e-3);
+  t = split_node_traction(tpv3, sigma_n0, 90e6, 1.0, state);
+  EXPECT_NEAR(t.shear, 0.525 * 120e6, 1e-3); // residual beyond D_c
+}
+
+TEST(SplitNode, OpenFacesCarryNothing)
+{
+  SplitNodeState state;
+  const auto     t = split_node_traction(tpv3, 1e6, 50e6, 0.01, state);
+  EXPECT_DOUBLE_EQ(t.normal, 0.0);
+  EXPECT_DOUBLE_EQ(t.shear, 0.0);
+  EXPECT_FALSE(t.sliding);
+  EXPECT_DOUBLE_EQ(state.slip_path, 0.01);
+}

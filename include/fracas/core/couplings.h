@@ -8,12 +8,17 @@ namespace fracas::core
 {
   /// What the interface forces read: the displacement u_n (6 per cell,
   /// ghosts included), each cell's elastic stress at u_n (xx, yy, xy; only if
-  /// asked for, else nullptr) and the time t_n.
+  /// asked for, else nullptr), the time t_n; for split-node faults also the
+  /// mid-step velocity v_{n-1/2} (owned cells), the inverse nodal mass per
+  /// cell and the time step.
   struct ForceInput
   {
-    const double *u           = nullptr;
-    const double *cell_stress = nullptr;
-    double        time        = 0;
+    const double *u            = nullptr;
+    const double *cell_stress  = nullptr;
+    double        time         = 0;
+    const double *v            = nullptr;
+    const double *inverse_mass = nullptr;
+    double        dt           = 0;
   };
 
   /**

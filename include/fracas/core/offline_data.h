@@ -107,19 +107,31 @@ namespace fracas::core
   };
 
   /**
-   * The integration points of one class's interfaces, n_per_interface each
-   * at the same edge positions s (from end a) and weights w (summing to 1):
-   * point q of the class's k-th interface is k * n_per_interface + q.
-   * Gauss points, or the edge's end nodes (Lobatto: the "traction at split
-   * nodes" of SEM and FD rupture codes).
+   * The integration points of one class's interfaces (structure of arrays).
+   * Edge points: n_per_interface per interface at the same edge positions s
+   * (from end a) with weights w (summing to 1), Gauss points or the edge's
+   * end nodes (Lobatto). Vertex points (split nodes): one point per fault
+   * vertex, acting on the node copies of the vertex in the class's cells on
+   * each side, tied to move together (copy_begin indexes copy_dof, the dof
+   * of the copy's x component, copy_cell and copy_plus, 1 on the plus side).
+   * interface_point maps (interface k of the class, end or point q) to its
+   * point.
    */
   struct PointGeometry
   {
-    unsigned int        n_per_interface = 0;
-    double              s[2]            = {0, 0};
-    double              w[2]            = {0, 0};
-    std::vector<double> x, y;   ///< position [m]
-    std::vector<double> weight; ///< w_q times the edge length [m]
+    bool                       at_vertices     = false;
+    unsigned int               n_per_interface = 0;
+    double                     s[2]            = {0, 0};
+    double                     w[2]            = {0, 0};
+    std::vector<double>        x, y;     ///< position [m]
+    std::vector<double>        weight;   ///< length the point stands for [m]
+    std::vector<double>        nx, ny;   ///< unit normal, minus to plus
+    std::vector<std::uint8_t>  reported; ///< 1: this rank reports the point
+    std::vector<std::uint32_t> interface_point;
+    // Vertex points only:
+    std::vector<std::uint32_t> copy_begin, copy_cell;
+    std::vector<std::size_t>   copy_dof;
+    std::vector<std::uint8_t>  copy_plus;
 
     std::size_t
     n() const
@@ -175,7 +187,11 @@ namespace fracas::core
       };
       std::size_t point_bytes = 0;
       for (const auto &p : points)
-        point_bytes += bytes(p.x) + bytes(p.y) + bytes(p.weight);
+        point_bytes += bytes(p.x) + bytes(p.y) + bytes(p.weight) + bytes(p.nx) +
+                       bytes(p.ny) + bytes(p.reported) +
+                       bytes(p.interface_point) + bytes(p.copy_begin) +
+                       bytes(p.copy_cell) + bytes(p.copy_dof) +
+                       bytes(p.copy_plus);
       return bytes(cells.global_index) + bytes(cells.area) +
              bytes(cells.gradient) + bytes(cells.coordinates) +
              bytes(cells.size) + bytes(interfaces.cell_minus) +

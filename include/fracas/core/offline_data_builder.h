@@ -32,6 +32,16 @@ namespace fracas::core
                      unsigned int   n_per_interface,
                      const double  *s,
                      const double  *w);
+
+  /**
+   * Fills data.points[c] with one point per vertex of the class's interfaces
+   * (split nodes): its node copies in the minus and plus cells of the class's
+   * interfaces that meet there, weight half the length of each, the normal
+   * averaged; points ordered by (x, y). Throws if a cell of the class is not
+   * owned here (the discretization keeps them on one rank).
+   */
+  void
+  add_vertex_point_geometry(OfflineData &data, InterfaceClass c);
 } // namespace fracas::core
 
 #endif

@@ -90,6 +90,14 @@ namespace fracas::interfaces
     virtual void
     add_forces(const ForceInput &input, double *force) = 0;
 
+    /// True if the law acts at vertex points with traction at split nodes
+    /// (known after parse_parameters()): its cells must all be on one rank.
+    virtual bool
+    split_nodes() const
+    {
+      return false;
+    }
+
     /// True if add_forces() reads ForceInput::cell_stress.
     virtual bool
     needs_cell_stress() const

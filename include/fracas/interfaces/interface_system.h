@@ -53,6 +53,10 @@ namespace fracas::interfaces
     void
     set_accounting(bool on);
 
+    /// True if the fault's cells must all be on one rank (split nodes).
+    bool
+    fault_on_one_rank() const;
+
     /// True if a law reads the cells' stresses (SIPG).
     bool
     needs_cell_stress() const override;

@@ -39,6 +39,46 @@ namespace fracas::interfaces
   };
 
   /**
+   * The leapfrog energy identity at point p (weight w, normal n): the work of
+   * the total traction T on the jump j since the last evaluation, added to
+   * W_p, and the work of the change T - T0 on the cells (points whose minus
+   * cell is owned here).
+   */
+  inline void
+  account_point_work(PointFrame          &frame,
+                     const std::size_t    p,
+                     const double         w,
+                     const double         nx,
+                     const double         ny,
+                     const double         jx,
+                     const double         jy,
+                     const PointTraction &t)
+  {
+    const double tx = ny, ty = -nx;
+    const double Tx = t.normal * nx + t.shear * tx,
+                 Ty = t.normal * ny + t.shear * ty;
+    if (frame.started)
+      {
+        const double djx = jx - frame.previous_jump[2 * p],
+                     djy = jy - frame.previous_jump[2 * p + 1];
+        const double *T  = &frame.previous_traction[2 * p];
+        frame.dissipated[p] += 0.5 * ((T[0] + Tx) * djx + (T[1] + Ty) * djy);
+        if (frame.reported[p])
+          {
+            const double t0x = frame.sigma_n0[p] * nx + frame.tau0[p] * tx,
+                         t0y = frame.sigma_n0[p] * ny + frame.tau0[p] * ty;
+            frame.work_on_bulk -=
+              0.5 * w *
+              ((T[0] - t0x + Tx - t0x) * djx + (T[1] - t0y + Ty - t0y) * djy);
+          }
+      }
+    frame.previous_jump[2 * p]         = jx;
+    frame.previous_jump[2 * p + 1]     = jy;
+    frame.previous_traction[2 * p]     = Tx;
+    frame.previous_traction[2 * p + 1] = Ty;
+  }
+
+  /**
    * The one loop of every point law over a batch: forms the jump at each
    * integration point in the edge frame (opening along n, slip along
    * t = (n_y, -n_x)), calls the law's point function
@@ -91,32 +131,7 @@ namespace fracas::interfaces
             const double fx = w * (dn * nx + dt * tx),
                          fy = w * (dn * ny + dt * ty);
             if constexpr (energy)
-              {
-                const double Tx = t.normal * nx + t.shear * tx,
-                             Ty = t.normal * ny + t.shear * ty;
-                if (frame.started)
-                  {
-                    const double djx = jx - frame.previous_jump[2 * p],
-                                 djy = jy - frame.previous_jump[2 * p + 1];
-                    const double *T  = &frame.previous_traction[2 * p];
-                    frame.dissipated[p] +=
-                      0.5 * ((T[0] + Tx) * djx + (T[1] + Ty) * djy);
-                    if (frame.reported[p])
-                      {
-                        const double t0x = frame.sigma_n0[p] * nx +
-                                           frame.tau0[p] * tx,
-                                     t0y = frame.sigma_n0[p] * ny +
-                                           frame.tau0[p] * ty;
-                        frame.work_on_bulk -= 0.5 * w *
-                                              ((T[0] - t0x + Tx - t0x) * djx +
-                                               (T[1] - t0y + Ty - t0y) * djy);
-                      }
-                  }
-                frame.previous_jump[2 * p]         = jx;
-                frame.previous_jump[2 * p + 1]     = jy;
-                frame.previous_traction[2 * p]     = Tx;
-                frame.previous_traction[2 * p + 1] = Ty;
-              }
+              account_point_work(frame, p, w, nx, ny, jx, jy, t);
             frame.normal[p] = t.normal;
             frame.shear[p]  = t.shear;
             force[m + 2 * nodes[0]] += (1 - s) * fx;
@@ -133,6 +148,100 @@ namespace fracas::interfaces
   }
 
   /**
+   * The loop of a point law with traction at split nodes, over vertex
+   * points: at each vertex the node copies on each side (the minus and plus
+   * cells of the interfaces that meet there) are tied to move together, as
+   * the one node per side of a spectral-element or finite-difference fault.
+   * Called after every other force on those nodes is in @p force, it sums
+   * each side's mass M, force F, and mass-averaged u and v, forms the trial
+   * tractions that keep the pair closed and stuck over the next step (Day et
+   * al. 2005), with Z = 1 / (dt w (1/M_- + 1/M_+)), d = plus - minus, a = F/M
+   * the free acceleration:
+   *   dT_t = Z (dv.t + dt da.t),  dT_n = Z (dv.n + dt da.n + du.n / dt),
+   * adds the initial tractions and calls
+   * law.split_point<energy>(p, trial_normal, trial_shear, opening, slip),
+   * which caps them; then every copy gets the force that gives it its side's
+   * acceleration (F + the fault force) / M. Energy as in run_point_loop.
+   */
+  template <bool energy, typename Law>
+  inline void
+  run_split_node_loop(const core::PointGeometry &points,
+                      PointFrame                &frame,
+                      const core::ForceInput    &input,
+                      double                    *force,
+                      Law                       &law)
+  {
+    const double *u = input.u, *v = input.v, *inverse_mass = input.inverse_mass;
+    const double  dt = input.dt;
+    for (std::size_t p = 0; p < points.n(); ++p)
+      {
+        const double nx = points.nx[p], ny = points.ny[p], tx = ny, ty = -nx;
+        double mass[2] = {0, 0}, f[2][2] = {}, us[2][2] = {}, vs[2][2] = {};
+        for (std::uint32_t c = points.copy_begin[p];
+             c < points.copy_begin[p + 1];
+             ++c)
+          {
+            const unsigned int side = points.copy_plus[c];
+            const std::size_t  k    = points.copy_dof[c];
+            const double       m    = 1.0 / inverse_mass[points.copy_cell[c]];
+            mass[side] += m;
+            for (unsigned int d = 0; d < 2; ++d)
+              {
+                f[side][d] += force[k + d];
+                us[side][d] += m * u[k + d];
+                vs[side][d] += m * v[k + d];
+              }
+          }
+        double du[2], dv[2], da[2];
+        for (unsigned int d = 0; d < 2; ++d)
+          {
+            du[d] = us[1][d] / mass[1] - us[0][d] / mass[0];
+            dv[d] = vs[1][d] / mass[1] - vs[0][d] / mass[0];
+            da[d] = f[1][d] / mass[1] - f[0][d] / mass[0];
+          }
+        const double w       = points.weight[p];
+        const double z       = 1.0 / (dt * w * (1 / mass[0] + 1 / mass[1]));
+        const double opening = du[0] * nx + du[1] * ny,
+                     slip    = du[0] * tx + du[1] * ty;
+        const double trial_n =
+          frame.sigma_n0[p] +
+          z * (dv[0] * nx + dv[1] * ny + dt * (da[0] * nx + da[1] * ny) +
+               opening / dt);
+        const double trial_t =
+          frame.tau0[p] +
+          z * (dv[0] * tx + dv[1] * ty + dt * (da[0] * tx + da[1] * ty));
+        const PointTraction t =
+          law.template split_point<energy>(p, trial_n, trial_t, opening, slip);
+        const double dn       = t.normal - frame.sigma_n0[p],
+                     dtau     = t.shear - frame.tau0[p];
+        const double fault[2] = {w * (dn * nx + dtau * tx),
+                                 w * (dn * ny + dtau * ty)};
+        if constexpr (energy)
+          account_point_work(frame, p, w, nx, ny, du[0], du[1], t);
+        frame.normal[p] = t.normal;
+        frame.shear[p]  = t.shear;
+        // The minus side is pulled by +fault, the plus side by -fault.
+        double acceleration[2][2];
+        for (unsigned int d = 0; d < 2; ++d)
+          {
+            acceleration[0][d] = (f[0][d] + fault[d]) / mass[0];
+            acceleration[1][d] = (f[1][d] - fault[d]) / mass[1];
+          }
+        for (std::uint32_t c = points.copy_begin[p];
+             c < points.copy_begin[p + 1];
+             ++c)
+          {
+            const unsigned int side = points.copy_plus[c];
+            const std::size_t  k    = points.copy_dof[c];
+            const double       m    = 1.0 / inverse_mass[points.copy_cell[c]];
+            force[k]                = m * acceleration[side][0];
+            force[k + 1]            = m * acceleration[side][1];
+          }
+      }
+    frame.started = true;
+  }
+
+  /**
    * The base of the point laws (fault, breakable): the loop, the initial
    * tractions, the stable-step bound from the law's initial stiffness, the
    * generic energy terms and the fields by name. Derived provides
@@ -142,6 +251,9 @@ namespace fracas::interfaces
    *   std::array<double, 2> initial_stiffness(std::size_t p) const;  k_n,
    *   k_t [Pa/m] before anything slips, for the stable step
    *   void initialize_points();             after the frame is set up
+   *   template <bool energy> PointTraction split_point(std::size_t p, double
+   *   trial_normal, double trial_shear, double opening, double slip), the
+   *   point function on vertex points (split nodes, run_split_node_loop)
    * and registers its per-point fields with add_field().
    */
   template <typename Derived, typename Base>
@@ -158,22 +270,16 @@ namespace fracas::interfaces
       for (auto *v :
            {&frame.sigma_n0, &frame.tau0, &frame.normal, &frame.shear})
         v->assign(n, 0.0);
-      frame.reported.assign(n, 0);
-      const core::Interfaces &in  = s.data->interfaces;
-      const auto             &sig = s.initial_stress;
-      for (std::uint32_t i = s.batch.begin; i < s.batch.end; ++i)
+      const auto &sig = s.initial_stress;
+      for (std::size_t p = 0; p < n; ++p)
         {
-          const double nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
+          const double nx = points->nx[p], ny = points->ny[p];
           const double txn[2] = {sig[0] * nx + sig[2] * ny,
                                  sig[2] * nx + sig[1] * ny};
-          for (unsigned int q = 0; q < points->n_per_interface; ++q)
-            {
-              const std::size_t p = point_index(i, q);
-              frame.sigma_n0[p]   = txn[0] * nx + txn[1] * ny;
-              frame.tau0[p]       = txn[0] * ny - txn[1] * nx;
-              frame.reported[p]   = in.owned[i] & 1;
-            }
+          frame.sigma_n0[p]   = txn[0] * nx + txn[1] * ny;
+          frame.tau0[p]       = txn[0] * ny - txn[1] * nx;
         }
+      frame.reported = points->reported;
       fields.clear();
       add_field("normal_traction", &frame.normal);
       add_field("shear_traction", &frame.shear);
@@ -200,22 +306,19 @@ namespace fracas::interfaces
     add_forces(const ForceInput &input, double *force) override
     {
       derived().begin_step(input.time);
-      if (this->accounting)
-        run_point_loop<true>(*this->setup.data,
-                             *points,
-                             this->setup.batch,
-                             frame,
-                             input.u,
-                             force,
-                             derived());
+      const auto &d = *this->setup.data;
+      const auto &b = this->setup.batch;
+      if (points->at_vertices)
+        {
+          if (this->accounting)
+            run_split_node_loop<true>(*points, frame, input, force, derived());
+          else
+            run_split_node_loop<false>(*points, frame, input, force, derived());
+        }
+      else if (this->accounting)
+        run_point_loop<true>(d, *points, b, frame, input.u, force, derived());
       else
-        run_point_loop<false>(*this->setup.data,
-                              *points,
-                              this->setup.batch,
-                              frame,
-                              input.u,
-                              force,
-                              derived());
+        run_point_loop<false>(d, *points, b, frame, input.u, force, derived());
     }
 
     double
@@ -240,6 +343,10 @@ namespace fracas::interfaces
       // cells through w (k_n n n + k_t t t): the row of dof (node, d) sums
       // w |phi_node| (|phi_a| + |phi_b|) (|k_n n_d n_e + k_t t_d t_e|) over e
       // and both cells, each divided by sqrt(m_i m_j).
+      // Vertex points (split nodes) have no stiffness: the tied copies only
+      // add mass.
+      if (points->at_vertices)
+        return;
       const core::Interfaces &in = this->setup.data->interfaces;
       for (std::uint32_t i = this->setup.batch.begin; i < this->setup.batch.end;
            ++i)
@@ -315,9 +422,9 @@ namespace fracas::interfaces
     std::size_t
     point_index(const std::uint32_t i, const unsigned int q) const
     {
-      return std::size_t(i - this->setup.batch.begin) *
-               points->n_per_interface +
-             q;
+      return points->interface_point[std::size_t(i - this->setup.batch.begin) *
+                                       points->n_per_interface +
+                                     q];
     }
 
     void

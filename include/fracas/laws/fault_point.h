@@ -44,6 +44,31 @@ namespace fracas::laws
                        double               opening,
                        double               slip,
                        FaultPointState     &state);
+
+  /// History of one split-node fault point: its slip and slip path.
+  struct SplitNodeState
+  {
+    double slip      = 0; ///< tangential jump at the last evaluation [m]
+    double slip_path = 0; ///< accumulated |slip increment| [m]
+  };
+
+  /**
+   * One node pair of the main fault with traction at split nodes (Andrews
+   * 1999; Day et al. 2005; as SEM2DPACK): the caller computes the trial
+   * tractions that would keep the pair closed and stuck over the next step
+   * (from the nodes' masses, velocities and the other forces); this caps
+   * them: open (trial normal traction tensile) faces carry no traction,
+   * closed ones keep the normal trial and at most the slip-weakening
+   * strength in shear, on the slip path up to @p slip (explicit in the slip).
+   * @p trial_normal, @p trial_shear: total trial tractions [Pa]; @p slip: the
+   * tangential jump [m]. Updates @p state.
+   */
+  FaultTraction
+  split_node_traction(const SlipWeakening &friction,
+                      double               trial_normal,
+                      double               trial_shear,
+                      double               slip,
+                      SplitNodeState      &state);
 } // namespace fracas::laws
 
 #endif

@@ -39,6 +39,13 @@ namespace fracas::mesh
     void
     parse_parameters(dealii::ParameterHandler &prm);
 
+    /// Put every cell with a fault edge on one rank (for split-node faults).
+    void
+    set_fault_on_one_rank(const bool on)
+    {
+      fault_on_one_rank = on;
+    }
+
     /// Builds and distributes the mesh; prints its figures on rank 0.
     void
     setup(std::ostream &log);
@@ -107,7 +114,8 @@ namespace fracas::mesh
     std::string       unit = "m";
     RectangleGeometry rectangle;
     MeshReport        mesh_report;
-    unsigned long     partition_faces = 0;
+    unsigned long     partition_faces   = 0;
+    bool              fault_on_one_rank = false;
   };
 } // namespace fracas::mesh
 
