@@ -69,10 +69,11 @@ namespace fracas
         length_scale = r0;
         discretization->scale_lengths(length_scale);
       }
-    interfaces.parse_parameters(prm, r0);
+    const Constants constants = initial_stress_model->constants();
+    interfaces.parse_parameters(prm, constants);
     discretization->set_fault_on_one_rank(interfaces.fault_on_one_rank());
     boundary_parameters.parse(prm);
-    damping.parse(prm, r0);
+    damping.parse(prm, constants);
     initial_conditions.parse(prm);
     source.parse(prm);
     time_parameters = core::TimeSection::parse(prm);

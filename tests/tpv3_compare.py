@@ -15,7 +15,12 @@ What is compared, and counted (each side of the hypocentre):
   point-to-point alternation shows and an interpolation would smooth away;
 - symmetry: RMS of t(x) - t(-x) at the own points of x > 0;
 - fault stations (receivers.csv) at --stations km: slip-rate RMS (% of the
-  reference's peak), slip RMS (% of its final slip), peak slip-rate error (%).
+  reference's peak), slip RMS (% of its final slip), peak slip-rate error (%);
+- with --offfault, the particle velocity at the reference's four off-fault
+  stations (stations/stations.csv of the run, at (3, 0.5), (6, 2), (12, 1),
+  (12, 4) km): RMS misfit at the run's samples (% of the reference trace's
+  peak) and the content above --hf-frequency Hz against the reference's
+  (numpy needed for this part).
 
 Fails (exit 1) when a needed file or column is missing, when more than
 --max-missing of the compared points have no value (an arrested or missing
@@ -196,6 +201,58 @@ def compare_stations(a, report):
     report.limit("|peak slip-rate error| (worst station)", worst_peak, a.max_peak_rate_error, "%")
 
 
+OFFFAULT_STATIONS = [(3000, 500), (6000, 2000), (12000, 1000), (12000, 4000)]
+
+
+def spectral_content_above(times, values, frequency):
+    """RMS amplitude of the part of a trace above @p frequency [Hz] (one-sided FFT)."""
+    import numpy as np
+    t, v = np.asarray(times), np.asarray(values)
+    dt = float(np.median(np.diff(t)))
+    grid = np.arange(t[0], t[-1], dt)
+    u = np.interp(grid, t, v)
+    spectrum = np.fft.rfft(u) * dt
+    f = np.fft.rfftfreq(len(u), dt)
+    df = f[1] - f[0]
+    return float(np.sqrt(2 * np.sum(np.abs(spectrum[f > frequency]) ** 2) * df / (grid[-1] - grid[0])))
+
+
+def compare_offfault(a, report):
+    """Particle velocity at the four off-fault stations against the reference: RMS
+    misfit at the run's own samples (% of the reference trace's peak) and the content
+    above --hf-frequency Hz relative to the reference's."""
+    ours = read_csv(os.path.join(a.output, "stations", "stations.csv"), ["t", "x", "y", "vx", "vy"])
+    ref = read_csv(os.path.join(a.reference, "offfault_stations.csv"), ["t_s"])
+    worst_rms, worst_ratio = 0.0, 1.0
+    for k, (xs, ys) in enumerate(OFFFAULT_STATIONS, start=1):
+        rows = [(t, vx, vy) for t, x, y, vx, vy in zip(ours["t"], ours["x"], ours["y"], ours["vx"], ours["vy"])
+                if abs(x - xs) < 1e-6 and abs(y - ys) < 1e-6]
+        report.check(len(rows) > 0, f"off-fault station ({xs:g}, {ys:g}) m: {len(rows)} rows in stations.csv")
+        if not rows:
+            continue
+        report.check(all(math.isfinite(v) for r in rows for v in r), f"off-fault station {k}: no NaN")
+        for component, column, index in (("fault-parallel", f"vx_{k}", 1), ("fault-normal", f"vz_{k}", 2)):
+            if column not in ref:
+                raise CompareError(f"offfault_stations.csv lacks the column {column}")
+            rt, rv = ref["t_s"], ref[column]
+            compared = [(r[0], r[index]) for r in rows if rt[0] <= r[0] <= rt[-1]]
+            misfit = rms([v - interpolate(rt, rv, t) for t, v in compared])
+            peak = max(abs(v) for v in rv)
+            rms_percent = 100 * misfit / peak
+            hf_ours = spectral_content_above([t for t, _ in compared], [v for _, v in compared], a.hf_frequency)
+            hf_ref = spectral_content_above(rt, rv, a.hf_frequency)
+            ratio = hf_ours / hf_ref
+            worst_rms = max(worst_rms, rms_percent)
+            worst_ratio = max(worst_ratio, ratio, 1 / ratio) if ratio > 0 else math.inf
+            name = f"offfault_{xs / 1000:g}_{ys / 1000:g}km_{component}"
+            report.figure(f"{name}_rms", rms_percent, "%", f"of the reference peak {peak:.3f} m/s, {len(compared)} samples")
+            report.figure(f"{name}_content_above_{a.hf_frequency:g}Hz_ratio", ratio, "-",
+                          f"(ours {hf_ours:.4g}, reference {hf_ref:.4g} m/s)")
+    report.limit("off-fault velocity RMS (worst trace)", worst_rms, a.max_offfault_rms, "%")
+    report.limit(f"off-fault content above {a.hf_frequency:g} Hz, worst factor from the reference's", worst_ratio,
+                 a.max_hf_factor, "-")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("output")
@@ -214,6 +271,12 @@ def main():
                    help="compare beyond this |x| (exclusive; the nucleation patch's half-length)")
     p.add_argument("--x-max-km", type=float, default=15.0, help="up to this |x| (exclusive; the barrier)")
     p.add_argument("--stations", default="3,6,9,12", help="km, comma-separated")
+    p.add_argument("--offfault", action="store_true",
+                   help="also compare stations/stations.csv with the reference's four off-fault stations")
+    p.add_argument("--hf-frequency", type=float, default=4.0, help="[Hz]")
+    p.add_argument("--max-offfault-rms", type=float, default=inf, help="[%% of each trace's peak]")
+    p.add_argument("--max-hf-factor", type=float, default=inf,
+                   help="content above --hf-frequency within this factor of the reference's [-]")
     a = p.parse_args()
     a.stations = [float(s) for s in a.stations.split(",")]
     report = Report()
@@ -225,6 +288,8 @@ def main():
               f"{mean_time:.4f} s; compared over {a.x_min_km:g} < |x| < {a.x_max_km:g} km")
         compare_rupture_times(a, report, mean_time)
         compare_stations(a, report)
+        if a.offfault:
+            compare_offfault(a, report)
     except CompareError as e:
         report.check(False, str(e))
     print(f"{len(report.failures)} check(s) failed" if report.failures else "all checks passed")

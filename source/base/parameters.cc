@@ -1,9 +1,12 @@
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/function_parser.h>
 
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
 
+#include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace fracas
@@ -26,6 +29,40 @@ namespace fracas
     while (!text.empty() && text.back() == ' ')
       text.pop_back();
     return text;
+  }
+
+  std::unique_ptr<dealii::FunctionParser<2>>
+  parse_expression(const std::string &parameter,
+                   const std::string &expression,
+                   const Constants   &constants)
+  {
+    auto function = std::make_unique<dealii::FunctionParser<2>>();
+    try
+      {
+        function->initialize("x,y", expression, constants);
+        // muparser compiles lazily: evaluate once so that errors show here.
+        (void)function->value(dealii::Point<2>());
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        std::string names;
+        for (const auto &c : constants)
+          names += (names.empty() ? "" : ", ") + c.first;
+        throw InputError(
+          parameter + " = <" + expression + "> does not parse: " + describe(e) +
+          (names.empty() ? std::string(" (no named constants here)") :
+                           " (constants: " + names + ")"));
+      }
+    return function;
+  }
+
+  double
+  evaluate_expression(const std::string &parameter,
+                      const std::string &expression,
+                      const Constants   &constants)
+  {
+    return parse_expression(parameter, expression, constants)
+      ->value(dealii::Point<2>());
   }
 
   void
@@ -89,7 +126,22 @@ namespace fracas
     }
     try
       {
-        prm.parse_input(command_line.parameter_file, "", false, false);
+        // An `include' names a file relative to the including file's folder
+        // (deal.II resolves it against the working directory): made absolute.
+        std::ifstream     file(command_line.parameter_file);
+        std::stringstream text;
+        const auto        folder =
+          std::filesystem::absolute(command_line.parameter_file).parent_path();
+        const std::regex include(R"(^(\s*(include|INCLUDE)\s+)(\S.*?)\s*$)");
+        for (std::string line; std::getline(file, line);)
+          {
+            std::smatch match;
+            if (std::regex_match(line, match, include) &&
+                std::filesystem::path(match[3].str()).is_relative())
+              line = match[1].str() + (folder / match[3].str()).string();
+            text << line << "\n";
+          }
+        prm.parse_input(text, command_line.parameter_file, "", false);
       }
     catch (const dealii::ExceptionBase &e)
       {

@@ -119,55 +119,39 @@ namespace fracas::core
       "0",
       Patterns::Anything(),
       "Munjiza's viscous damping: eta / eta_crit with eta_crit = 2 h sqrt(E rho) per "
-      "cell [-], a muparser expression of the cell centroid x, y [m] (the constant R0 "
-      "is R_0 [m] of the depth model), e.g. `0.1' everywhere or `abs(y) < 150 ? 0.1 : 0' "
+      "cell [-], a muparser expression of the cell centroid x, y [m] (with the "
+      "initial-stress model's constants, e.g. R0), e.g. `0.1' everywhere or `abs(y) < 150 ? 0.1 : 0' "
       "for one element row along the fault; viscous stress eta * sym(grad v). "
       "0 everywhere: none (and no cost).");
     prm.leave_subsection();
   }
 
   void
-  DampingParameters::parse(ParameterHandler &prm,
-                           const double      process_zone_size)
+  DampingParameters::parse(ParameterHandler &prm, const Constants &named)
   {
     prm.enter_subsection("Damping");
     expression = prm.get("Viscous fraction");
     prm.leave_subsection();
-    r0 = process_zone_size;
-    try
-      {
-        FunctionParser<2> f;
-        f.initialize("x,y", expression, {{"R0", r0}});
-        const double value = f.value(Point<2>());
-        require(value >= 0 && value <= 10, "");
-      }
-    catch (const ExceptionBase &e)
-      {
-        throw InputError("Damping/Viscous fraction = <" + expression +
-                         "> does not parse: " + describe(e));
-      }
-    catch (const InputError &)
-      {
-        throw InputError("Damping/Viscous fraction = <" + expression +
-                         ">: must lie in [0, 10] (at x = y = 0).");
-      }
+    constants = named;
+    (void)parse_expression("Damping/Viscous fraction", expression, constants);
   }
 
   std::vector<double>
   DampingParameters::fractions(const OfflineData &data) const
   {
-    FunctionParser<2> f;
-    f.initialize("x,y", expression, {{"R0", r0}});
+    const auto f =
+      parse_expression("Damping/Viscous fraction", expression, constants);
     std::vector<double> result(data.cells.n_owned);
     for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
       {
         const double *xc = &data.cells.coordinates[6 * std::size_t(c)];
-        result[c]        = f.value(
-          Point<2>((xc[0] + xc[2] + xc[4]) / 3, (xc[1] + xc[3] + xc[5]) / 3));
+        const double  x  = (xc[0] + xc[2] + xc[4]) / 3,
+                     y   = (xc[1] + xc[3] + xc[5]) / 3;
+        result[c]        = f->value(Point<2>(x, y));
         require(result[c] >= 0 && result[c] <= 10,
                 "Damping/Viscous fraction = <" + expression + "> is " +
-                  format_number(result[c]) + " at (" + format_number(xc[0]) +
-                  ", " + format_number(xc[1]) + ") m: must lie in [0, 10].");
+                  format_number(result[c]) + " at (" + format_number(x) + ", " +
+                  format_number(y) + ") m: must lie in [0, 10].");
       }
     return result;
   }

@@ -90,6 +90,18 @@ namespace fracas::initial_stress
       return state.r0;
     }
 
+    std::map<std::string, double>
+    constants() const override
+    {
+      return {{"R0", state.r0},
+              {"Dc", state.critical_slip},
+              {"Lc", state.griffith_length},
+              {"LcPR", state.nucleation_length},
+              {"fs", p.static_friction},
+              {"fd", p.dynamic_friction},
+              {"CIIp", state.shear_cohesion}};
+    }
+
     void
     print(std::ostream &out) const override
     {
@@ -113,5 +125,7 @@ namespace fracas::initial_stress
     Depth,
     "depth",
     "The paper's stress at depth z (MODEL.md 2): sigma_yy0 = -(rho - rho_w) g z, "
-    "sigma_xy0 from S, sigma_xx0 from psi; prints D_c, R_0, L_c, C_II^p.")
+    "sigma_xy0 from S, sigma_xx0 from psi; prints D_c, R_0, L_c, C_II^p. The .prm's "
+    "expressions may use its constants R0 (R_0), Dc (D_c), Lc (the Griffith length), "
+    "LcPR (the Palmer-Rice L_c), fs, fd, CIIp (C_II^p) [SI].")
 } // namespace fracas::initial_stress

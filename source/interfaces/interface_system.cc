@@ -27,9 +27,11 @@ namespace fracas::interfaces
     std::unique_ptr<InterfaceLaw>
     create_law(ParameterHandler  &prm,
                const std::string &name,
-               const std::string &parameter)
+               const std::string &parameter,
+               const Constants   &constants)
     {
       auto law = Registry::create(name, parameter);
+      law->set_constants(constants);
       prm.enter_subsection(name);
       law->parse_parameters(prm);
       prm.leave_subsection();
@@ -83,16 +85,15 @@ namespace fracas::interfaces
       "0",
       Patterns::Anything(),
       "Indicator of the breakable region, a muparser expression of the edge "
-      "midpoint x, y [m] (the constant R0 is R_0 [m] of the depth model): edges "
+      "midpoint x, y [m] (with the constants of the initial-stress model, e.g. R0): edges "
       "where it is > 0 take the Breakable law, e.g. `abs(y) < 5*R0 & abs(x) < 40*R0'.");
     prm.leave_subsection();
   }
 
   void
-  InterfaceSystem::parse_parameters(ParameterHandler &prm,
-                                    const double      process_zone_size)
+  InterfaceSystem::parse_parameters(ParameterHandler &prm, const Constants &c)
   {
-    r0 = process_zone_size;
+    constants = c;
     prm.enter_subsection("Interfaces");
     glue_name         = prm.get("Coupling");
     points_per_edge   = prm.get_integer("Points per edge");
@@ -105,14 +106,14 @@ namespace fracas::interfaces
     const auto k      = [](core::InterfaceClass c) {
       return static_cast<unsigned>(c);
     };
-    laws[k(core::InterfaceClass::glue)] =
-      create_law<GlueLawRegistry>(prm, glue_name, "Interfaces/Coupling");
+    laws[k(core::InterfaceClass::glue)] = create_law<GlueLawRegistry>(
+      prm, glue_name, "Interfaces/Coupling", constants);
     laws[k(core::InterfaceClass::fault)].reset();
     laws[k(core::InterfaceClass::breakable)].reset();
     if (fault_name != "none")
       {
-        laws[k(core::InterfaceClass::fault)] =
-          create_law<FaultLawRegistry>(prm, fault_name, "Interfaces/Fault law");
+        laws[k(core::InterfaceClass::fault)] = create_law<FaultLawRegistry>(
+          prm, fault_name, "Interfaces/Fault law", constants);
         require(
           points_per_edge == 2,
           "Interfaces/Points per edge = 1 with Interfaces/Fault law = " +
@@ -124,20 +125,13 @@ namespace fracas::interfaces
       laws[k(core::InterfaceClass::breakable)] =
         create_law<BreakableLawRegistry>(prm,
                                          breakable_name,
-                                         "Interfaces/Breakable law");
+                                         "Interfaces/Breakable law",
+                                         constants);
     prm.leave_subsection();
 
-    region = std::make_unique<FunctionParser<2>>();
-    try
-      {
-        region->initialize("x,y", region_expression, {{"R0", r0}});
-        (void)region->value(Point<2>());
-      }
-    catch (const ExceptionBase &e)
-      {
-        throw InputError("Interfaces/Breakable region = <" + region_expression +
-                         "> does not parse: " + describe(e));
-      }
+    region = parse_expression("Interfaces/Breakable region",
+                              region_expression,
+                              constants);
   }
 
   core::InterfaceClass
@@ -172,10 +166,9 @@ namespace fracas::interfaces
                                  c == core::InterfaceClass::glue ?
                                    core::PointPlacement::gauss :
                                    placement);
-          setup.initial_stress    = initial_stress;
-          setup.process_zone_size = r0;
-          setup.batch             = {offline.interfaces.begin[k],
-                                     offline.interfaces.begin[k + 1]};
+          setup.initial_stress = initial_stress;
+          setup.batch          = {offline.interfaces.begin[k],
+                                  offline.interfaces.begin[k + 1]};
           if (c != core::InterfaceClass::glue && laws[k]->split_nodes())
             core::add_vertex_point_geometry(offline, c);
           else if (c != core::InterfaceClass::glue)

@@ -53,7 +53,7 @@ namespace fracas::interfaces
     }
 
     void
-    parse_parameters(dealii::ParameterHandler &prm) override
+    parse_parameters(dealii::ParameterHandler &prm, const Constants &) override
     {
       half_length = prm.get_double("Half-length");
       traction    = prm.get_double("Shear traction");
@@ -88,9 +88,11 @@ namespace fracas::interfaces
       prm.declare_entry(
         "Length",
         "1612",
-        Patterns::Double(0),
-        "L_c [m]; the depth model prints the Palmer & Rice value "
-        "L_c = (1+nu)/pi (tau_p - tau_r) mu D_c / (tau0 - tau_r)^2.");
+        Patterns::Anything(),
+        "The patch length L [m], an expression that may use the initial-stress model's "
+        "constants: `Lc' the Griffith length 4 mu G / (pi (1-nu) (tau0-tau_r)^2) "
+        "(e.g. `1.2*Lc'), `LcPR' the Palmer & Rice L_c = (1+nu)/pi (tau_p - tau_r) mu "
+        "D_c / (tau0 - tau_r)^2, `R0'. The depth model prints both lengths.");
       prm.declare_entry(
         "Friction ratio",
         "0.999",
@@ -99,10 +101,17 @@ namespace fracas::interfaces
     }
 
     void
-    parse_parameters(dealii::ParameterHandler &prm) override
+    parse_parameters(dealii::ParameterHandler &prm,
+                     const Constants          &constants) override
     {
-      length = prm.get_double("Length");
-      ratio  = prm.get_double("Friction ratio");
+      length =
+        evaluate_expression("Interfaces/slip weakening/Nucleation/.../Length",
+                            prm.get("Length"),
+                            constants);
+      require(length > 0,
+              "Interfaces/slip weakening/Nucleation/.../Length = " +
+                format_number(length) + " m: must be > 0.");
+      ratio = prm.get_double("Friction ratio");
     }
 
     void
@@ -235,7 +244,7 @@ namespace fracas::interfaces
             {"Critical slip distance", &dc_expression}})
         {
           *target = prm.get(name);
-          parse_function(path + name, *target, 1.0);
+          (void)parse_expression(path + name, *target, constants);
         }
       split          = prm.get("Traction") == "split nodes";
       loading_factor = prm.get_double("Elastic loading factor");
@@ -244,7 +253,7 @@ namespace fracas::interfaces
       const std::string model = prm.get("Model");
       nucleation = NucleationRegistry::create(model, path + "Nucleation/Model");
       prm.enter_subsection(model);
-      nucleation->parse_parameters(prm);
+      nucleation->parse_parameters(prm, constants);
       prm.leave_subsection();
       prm.leave_subsection();
     }
@@ -293,13 +302,16 @@ namespace fracas::interfaces
     void
     initialize_points()
     {
-      const std::size_t n = points->n();
-      const double      r0 =
-        setup.process_zone_size > 0 ? setup.process_zone_size : 1.0;
-      dealii::FunctionParser<2> fs, fd, dc;
-      fs.initialize("x,y", fs_expression, {{"R0", r0}});
-      fd.initialize("x,y", fd_expression, {{"R0", r0}});
-      dc.initialize("x,y", dc_expression, {{"R0", r0}});
+      const std::size_t n    = points->n();
+      const std::string path = "Interfaces/slip weakening/";
+      const auto        fs_function =
+        parse_expression(path + "Static friction", fs_expression, constants);
+      const auto fd_function =
+        parse_expression(path + "Dynamic friction", fd_expression, constants);
+      const auto dc_function = parse_expression(path + "Critical slip distance",
+                                                dc_expression,
+                                                constants);
+      const auto &fs = *fs_function, &fd = *fd_function, &dc = *dc_function;
       for (auto *v : {&friction_s,
                       &friction_d,
                       &critical_slip,
@@ -433,25 +445,6 @@ namespace fracas::interfaces
     }
 
   private:
-    /// Evaluates a muparser expression once so that errors show at input.
-    static void
-    parse_function(const std::string &name,
-                   const std::string &expression,
-                   const double       r0)
-    {
-      try
-        {
-          dealii::FunctionParser<2> f;
-          f.initialize("x,y", expression, {{"R0", r0}});
-          (void)f.value(dealii::Point<2>());
-        }
-      catch (const dealii::ExceptionBase &e)
-        {
-          throw InputError(name + " = <" + expression +
-                           "> does not parse: " + describe(e));
-        }
-    }
-
     /// The frictional work, the heat f_d |sigma_n| ds and the kinematic
     /// integrals int |sigma_n| ds and int |sigma_n| min(s, D_c) ds over the
     /// slip path (trapezoidal), before record() updates the point's values.

@@ -5,10 +5,36 @@
 
 #include <fracas/base/command_line.h>
 
+#include <map>
+#include <memory>
 #include <string>
+
+namespace dealii
+{
+  template <int>
+  class FunctionParser;
+}
 
 namespace fracas
 {
+  /// Named constants the expressions of a .prm may use (R0, Dc, Lc, ... of
+  /// the depth model) [SI].
+  using Constants = std::map<std::string, double>;
+
+  /**
+   * A muparser expression of x, y [m] with the @p constants, compiled; a bad
+   * expression ends with an InputError naming @p parameter.
+   */
+  std::unique_ptr<dealii::FunctionParser<2>>
+  parse_expression(const std::string &parameter,
+                   const std::string &expression,
+                   const Constants   &constants);
+
+  /// The value of a constant expression (no x, y) [SI].
+  double
+  evaluate_expression(const std::string &parameter,
+                      const std::string &expression,
+                      const Constants   &constants);
   /**
    * Reads the parameter file, then applies the --set overrides and --output,
    * with the same validation. Any error becomes an InputError whose message
@@ -28,7 +54,6 @@ namespace fracas
   std::string
   describe(const dealii::ExceptionBase &exception);
 
-  /// Reads a double and checks it against a bound that depends on other
   /// Throws InputError(message) unless @p condition holds.
   void
   require(bool condition, const std::string &message);

@@ -4,6 +4,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/parsed_function.h>
 
+#include <fracas/base/parameters.h>
 #include <fracas/core/boundary_conditions.h>
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
@@ -47,13 +48,13 @@ namespace fracas::core
   struct DampingParameters
   {
     std::string expression = "0";
-    double      r0         = 0;
+    Constants   constants;
 
     static void
     declare(dealii::ParameterHandler &prm);
-    /// @p process_zone_size: R_0 [m], the constant R0 of the expression.
+    /// @p named: the constants the expression may use (R0, ...).
     void
-    parse(dealii::ParameterHandler &prm, double process_zone_size);
+    parse(dealii::ParameterHandler &prm, const Constants &named);
     /// eta / eta_crit at each owned cell's centroid [-].
     std::vector<double>
     fractions(const OfflineData &data) const;

@@ -7,8 +7,10 @@
 #include <fracas/core/material.h>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <ostream>
+#include <string>
 
 namespace fracas::initial_stress
 {
@@ -45,6 +47,14 @@ namespace fracas::initial_stress
     process_zone_size() const
     {
       return 0;
+    }
+
+    /// Named constants for the .prm's expressions (R0, Dc, Lc, ... [SI]);
+    /// none by default.
+    virtual std::map<std::string, double>
+    constants() const
+    {
+      return {};
     }
 
     /// Prints sigma0 and what the model derives from it.

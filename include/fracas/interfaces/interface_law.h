@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,9 +44,7 @@ namespace fracas::interfaces
     core::EdgeQuadrature quadrature;
     /// sigma0 (xx, yy, xy) [Pa]
     std::array<double, 3> initial_stress = {{0, 0, 0}};
-    /// R_0 of the initial-stress model [m], 0 if it defines none.
-    double process_zone_size = 0;
-    Batch  batch;
+    Batch                 batch;
   };
 
   using core::ForceInput;
@@ -72,6 +71,14 @@ namespace fracas::interfaces
   {
   public:
     virtual ~InterfaceLaw() = default;
+
+    /// The named constants the law's expressions may use (set before
+    /// parse_parameters()).
+    void
+    set_constants(const std::map<std::string, double> &c)
+    {
+      constants = c;
+    }
 
     /// Reads the parameters; prm is inside the law's subsection.
     virtual void
@@ -211,8 +218,9 @@ namespace fracas::interfaces
     }
 
   protected:
-    Setup setup;
-    bool  accounting = false;
+    Setup                         setup;
+    bool                          accounting = false;
+    std::map<std::string, double> constants;
   };
 
   /// The law of the intact interfaces that never break (class glue).

@@ -5,6 +5,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <fracas/base/parameters.h>
 #include <fracas/core/couplings.h>
 #include <fracas/core/edge_quadrature.h>
 #include <fracas/core/offline_data.h>
@@ -33,10 +34,10 @@ namespace fracas::interfaces
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
-    /// Reads the Interfaces section; @p process_zone_size is R_0 [m] (the
-    /// constant R0 of the region expression), 0 if undefined.
+    /// Reads the Interfaces section; @p constants are the named constants of
+    /// the expressions (R0, ... of the depth model).
     void
-    parse_parameters(dealii::ParameterHandler &prm, double process_zone_size);
+    parse_parameters(dealii::ParameterHandler &prm, const Constants &constants);
 
     /// The class of an interior edge from its fault tag and midpoint [m].
     core::InterfaceClass
@@ -98,7 +99,7 @@ namespace fracas::interfaces
     unsigned int         points_per_edge   = 2;
     core::PointPlacement placement         = core::PointPlacement::gauss;
     std::string          region_expression = "0";
-    double               r0                = 0;
+    Constants            constants;
     std::unique_ptr<dealii::FunctionParser<2>>                           region;
     std::array<std::unique_ptr<InterfaceLaw>, core::n_interface_classes> laws;
     const core::OfflineData *data = nullptr;

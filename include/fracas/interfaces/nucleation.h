@@ -1,6 +1,7 @@
 #ifndef fracas_interfaces_nucleation_h
 #define fracas_interfaces_nucleation_h
 
+#include <fracas/base/parameters.h>
 #include <fracas/base/plugin_registry.h>
 
 namespace fracas::interfaces
@@ -14,10 +15,12 @@ namespace fracas::interfaces
   public:
     virtual ~Nucleation() = default;
 
+    /// Reads the parameters; the expressions may use the named @p constants.
     virtual void
-    parse_parameters(dealii::ParameterHandler &prm)
+    parse_parameters(dealii::ParameterHandler &prm, const Constants &constants)
     {
       (void)prm;
+      (void)constants;
     }
 
     /// @p sigma_n: initial normal traction (< 0), @p tau0 initial shear
