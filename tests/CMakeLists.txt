@@ -246,9 +246,15 @@ set(COMPARE ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tpv3_compare.py)
 # (x > 0 / x < 0), t_slip_rate 0.47 / 0.51 %, at the own points 0.35 / 0.40 %,
 # zigzag 2.2 / 2.3 ms, symmetry 0.0028 s; stations 3-12 km: slip-rate RMS
 # <= 6.5 %, slip RMS <= 2.3 %, peak slip rate -2.1 / +4.1 / +10.1 / +5.4 %.
+# Off-fault stations (3, 0.5), (6, 2), (12, 1), (12, 4) km: velocity RMS
+# misfit <= 11.0 % of the trace's peak, content above 4 Hz 0.54-7.5 x the
+# reference's (this CI mesh grows beyond 1 km from the fault and has no
+# damping: high-frequency grid noise near the fault, filtering far from it;
+# see benchmarks/accuracy-vs-cost for the damping study).
 # The limits are about 20 % above (so that a slip rate 20 % too low fails).
 set(TPV3_LIMITS --x-min-km 1.5 --max-rupture-rms 0.48 --max-rate-time-rms 0.62 --max-points-rms 0.48
-  --max-zigzag 0.003 --max-symmetry-rms 0.0035 --max-rate-rms 7.8 --max-slip-rms 2.75 --max-peak-rate-error 12)
+  --max-zigzag 0.003 --max-symmetry-rms 0.0035 --max-rate-rms 7.8 --max-slip-rms 2.75 --max-peak-rate-error 12
+  --offfault --max-offfault-rms 13.2 --max-hf-factor 9.1)
 fracas_run(fault/tpv3-2d-run output-tpv3-2d ${MPI2} ${FRACAS} ${TPV3_PRM} --output output-tpv3-2d)
 set_tests_properties(fault/tpv3-2d-run PROPERTIES PROCESSORS 2)
 fracas_check(fault/tpv3-2d fault/tpv3-2d-run ${COMPARE} output-tpv3-2d ${TPV3_REFERENCE} ${TPV3_LIMITS})
@@ -264,6 +270,9 @@ tpv3_must_fail(on-arrest-at-13km "t_peak_strength on x>0, reference nodes.*witho
   ${PERTURB} perturbed-arrest arrest 13000 --next ${COMPARE} perturbed-arrest ${TPV3_REFERENCE} ${TPV3_LIMITS})
 tpv3_must_fail(on-slip-rate-0.8 "peak slip-rate error"
   ${PERTURB} perturbed-rate scale-slip-rate 0.8 --next ${COMPARE} perturbed-rate ${TPV3_REFERENCE} ${TPV3_LIMITS})
+tpv3_must_fail(on-missing-offfault-station "missing file .*stations.csv"
+  ${PERTURB} perturbed-offfault drop-file stations/stations.csv --next ${COMPARE} perturbed-offfault
+  ${TPV3_REFERENCE} ${TPV3_LIMITS})
 tpv3_must_fail(on-missing-station "station 9 km: 0 rows"
   ${PERTURB} perturbed-station drop-receiver 9000 --next ${COMPARE} perturbed-station ${TPV3_REFERENCE} ${TPV3_LIMITS})
 tpv3_must_fail(on-missing-reference-station "missing file .*station_x09km.csv"
