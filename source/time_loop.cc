@@ -69,15 +69,17 @@ namespace fracas
         length_scale = r0;
         discretization->scale_lengths(length_scale);
       }
-    const Constants constants = initial_stress_model->constants();
+    Constants constants = initial_stress_model->constants();
+    constants["cs"]     = material.c_s;
+    constants["cp"]     = material.c_p;
     interfaces.parse_parameters(prm, constants);
     discretization->set_fault_on_one_rank(interfaces.fault_on_one_rank());
     boundary_parameters.parse(prm);
     damping.parse(prm, constants);
     initial_conditions.parse(prm);
     source.parse(prm);
-    time_parameters = core::TimeSection::parse(prm);
-    postprocessors.parse_parameters(prm);
+    time_parameters = core::TimeSection::parse(prm, constants);
+    postprocessors.parse_parameters(prm, constants);
   }
 
   void

@@ -213,8 +213,9 @@ namespace fracas::core
     prm.enter_subsection("Time");
     prm.declare_entry("End time",
                       "1",
-                      Patterns::Double(0),
-                      "Simulated time [s].");
+                      Patterns::Anything(),
+                      "Simulated time [s], an expression that may use the constants of the "
+                      "initial-stress model and cs, cp of the material (e.g. `50*R0/cs').");
     prm.declare_entry("CFL number",
                       "0.9",
                       Patterns::Double(1e-6, 1),
@@ -234,11 +235,13 @@ namespace fracas::core
   }
 
   TimeParameters
-  TimeSection::parse(ParameterHandler &prm)
+  TimeSection::parse(ParameterHandler &prm, const Constants &constants)
   {
     TimeParameters t;
     prm.enter_subsection("Time");
-    t.end_time       = prm.get_double("End time");
+    t.end_time = evaluate_expression("Time/End time", prm.get("End time"), constants);
+    require(t.end_time >= 0,
+            "Time/End time = " + format_number(t.end_time) + " s: must be >= 0.");
     t.cfl_number     = prm.get_double("CFL number");
     t.user_time_step = prm.get_double("Time step");
     t.max_steps      = prm.get_integer("Maximum number of steps");

@@ -107,8 +107,9 @@ namespace fracas::postprocess
       prm.declare_entry(
         "Slip rate field interval",
         "0.05",
-        Patterns::Double(0),
-        "Time between rows of fault/slip_rate_xt.csv [s]; 0: none.");
+        Patterns::Anything(),
+        "Time between rows of fault/slip_rate_xt.csv [s], an expression that may use "
+        "the constants of Time/End time (e.g. `0.05*R0/cs'); 0: none.");
     }
 
     void
@@ -119,7 +120,11 @@ namespace fracas::postprocess
            Utilities::split_string_list(prm.get("Receivers")))
         receiver_x.push_back(Utilities::string_to_double(x));
       every          = prm.get_integer("Every n steps");
-      field_interval = prm.get_double("Slip rate field interval");
+      field_interval = evaluate_expression("Postprocessors/fault/Slip rate field interval",
+                                           prm.get("Slip rate field interval"),
+                                           constants);
+      require(field_interval >= 0,
+              "Postprocessors/fault/Slip rate field interval: must be >= 0.");
     }
 
     bool

@@ -22,9 +22,10 @@ namespace fracas::postprocess
     prm.declare_entry(
       "Interval",
       "0.1",
-      Patterns::Double(0),
+      Patterns::Anything(),
       "Simulated time between output steps [s]: a row of statistics.csv and the "
-      "postprocessors' output; 0: every time step.");
+      "postprocessors' output; 0: every time step. An expression that may use the "
+      "constants of Time/End time (e.g. `R0/cs').");
     prm.leave_subsection();
 
     prm.enter_subsection("Postprocessors");
@@ -39,11 +40,13 @@ namespace fracas::postprocess
   }
 
   void
-  Manager::parse_parameters(ParameterHandler &prm)
+  Manager::parse_parameters(ParameterHandler &prm, const Constants &constants)
   {
     prm.enter_subsection("Output");
     directory       = prm.get("Directory");
-    output_interval = prm.get_double("Interval");
+    output_interval = evaluate_expression("Output/Interval", prm.get("Interval"), constants);
+    require(output_interval >= 0,
+            "Output/Interval = " + format_number(output_interval) + " s: must be >= 0.");
     prm.leave_subsection();
     require(!directory.empty(), "Output/Directory: must not be empty.");
 
@@ -52,8 +55,8 @@ namespace fracas::postprocess
     for (const std::string &name :
          Utilities::split_string_list(prm.get("List of postprocessors")))
       {
-        postprocessors.push_back(
-          Registry::create(name, "Postprocessors/List of postprocessors"));
+        postprocessors.push_back(Registry::create(name, "Postprocessors/List of postprocessors"));
+        postprocessors.back()->set_constants(constants);
         prm.enter_subsection(name);
         postprocessors.back()->parse_parameters(prm);
         prm.leave_subsection();

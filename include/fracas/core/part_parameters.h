@@ -79,7 +79,7 @@ namespace fracas::core
     static void
     declare(dealii::ParameterHandler &prm);
     static TimeParameters
-    parse(dealii::ParameterHandler &prm);
+    parse(dealii::ParameterHandler &prm, const Constants &constants);
   };
 
   /// Initial conditions: displacement and velocity as functions of x, y.

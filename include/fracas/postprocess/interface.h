@@ -3,6 +3,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <fracas/base/parameters.h>
 #include <fracas/base/plugin_registry.h>
 #include <fracas/base/statistics.h>
 #include <fracas/postprocess/view.h>
@@ -23,6 +24,14 @@ namespace fracas::postprocess
   {
   public:
     virtual ~Interface() = default;
+
+    /// The named constants the parameters' expressions may use (set before
+    /// parse_parameters()).
+    void
+    set_constants(const Constants &c)
+    {
+      constants = c;
+    }
 
     /// Reads the parameters; prm is inside this plugin's subsection.
     virtual void
@@ -69,6 +78,9 @@ namespace fracas::postprocess
     {
       (void)view;
     }
+
+  protected:
+    Constants constants;
   };
 
   using Registry = PluginRegistry<Interface>;

@@ -3,6 +3,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <fracas/base/parameters.h>
 #include <fracas/base/statistics.h>
 #include <fracas/postprocess/interface.h>
 #include <fracas/postprocess/view.h>
@@ -26,7 +27,7 @@ namespace fracas::postprocess
     declare_parameters(dealii::ParameterHandler &prm);
 
     void
-    parse_parameters(dealii::ParameterHandler &prm);
+    parse_parameters(dealii::ParameterHandler &prm, const Constants &constants);
 
     const std::string &
     output_directory() const
