@@ -338,3 +338,18 @@ endforeach()
 # (block-buffered, as a log file under nohup is) while the run still goes.
 fracas_test(output/progress-lines-flushed ${CHECK} live-progress --timeout 60 --
   ${FRACAS} ${SMALL} --set "Time/End time=1000" --set "Output/Interval=0.5" --output output-progress)
+
+# --- off-fault damage: the cohesive law on breakable interfaces ------------------
+# Plates whose interfaces on the line y = 0 are breakable: pulled apart in
+# mode I, sheared in mode II under 20 MPa compression, until they break. Exact
+# answers: every breakable interface broken, the mode's cohesive work G x the
+# broken length (measured 1e-15 relative), in mode II the friction's fracture
+# energy 1/2 (f_s - f_d) |sigma_n| D_c x length and the heat f_d |sigma_n| x
+# the measured slip (measured 4e-4); the viscous work is reported apart.
+set(DAMAGE ${CMAKE_CURRENT_SOURCE_DIR}/damage)
+fracas_run(damage/mode-one-plate-run output-mode-one ${FRACAS} ${DAMAGE}/mode-one-plate.prm --output output-mode-one)
+fracas_check(damage/mode-one-plate damage/mode-one-plate-run ${CHECK} damage-plate --plate-mode one
+  --fracture-energy 1e4 output-mode-one)
+fracas_run(damage/mode-two-plate-run output-mode-two ${FRACAS} ${DAMAGE}/mode-two-plate.prm --output output-mode-two)
+fracas_check(damage/mode-two-plate damage/mode-two-plate-run ${CHECK} damage-plate --plate-mode two
+  --fracture-energy 1e4 --sigma 20e6 --fs 0.6 --fd 0.2 --dc 1e-3 output-mode-two)

@@ -27,6 +27,11 @@ Subcommands (the command to test follows `--`):
                                            speed over [T0, T1] below C
   live-progress --timeout S -- CMD...      CMD's first progress line arrives
                                            through a pipe while CMD still runs
+  damage-plate --plate-mode one|two --fracture-energy G [--sigma S --fs F --fd F --dc D] DIR
+                                           every breakable interface broke (D >=
+                                           0.99), the mode's cohesive work is G x
+                                           the broken length; in mode two also the
+                                           friction's fracture energy and heat
 """
 import argparse
 import base64
@@ -321,6 +326,45 @@ def front(args):
                   f"{side} front's mean speed over [{t0:g}, {t1:g}] s {speed:.0f} m/s < {args.below_speed:g} m/s")
 
 
+def damage_plate(args):
+    """The plate tests of the cohesive law: breakage, and the energies against
+    the exact answers for the broken length and the measured slip."""
+    with open(os.path.join(args.dirs[0], "statistics.csv")) as f:
+        last = list(csv.DictReader(f))[-1]
+    with open(os.path.join(args.dirs[0], "fractures.csv")) as f:
+        fractures = list(csv.DictReader(f))
+    total = float(last["breakable_length"])
+    broken = sum(float(r["length"]) for r in fractures if float(r["D"]) >= 0.99)
+    check(total > 0 and len(fractures) > 0, f"{len(fractures)} fractures on {total:g} m of breakable length")
+    check(abs(broken - total) <= 1e-9 * total, f"every breakable interface broke: {broken:g} m with D >= 0.99 "
+                                               f"of {total:g} m")
+    types = [float(r["D_T"]) for r in fractures]
+    if args.plate_mode == "one":
+        check(min(types) >= 0.9, f"all tensile (D_T >= 0.9; least {min(types):.3g})")
+    else:
+        check(max(types) <= 0.1, f"all shear (D_T <= 0.1; largest {max(types):.3g})")
+    column = "breakable_mode_one" if args.plate_mode == "one" else "breakable_mode_two"
+    work = float(last[column])
+    expected = args.fracture_energy * broken
+    print(f"figure: cohesive_work: {work:.6g} J/m (G x broken length {expected:.6g} J/m); "
+          f"viscous {float(last['viscous_dissipation']):.4g} J/m, total interface work "
+          f"{float(last['breakable_work']):.6g} J/m")
+    check(abs(work - expected) <= 0.01 * expected,
+          f"mode {args.plate_mode} cohesive work {work:.6g} J/m = G_{'I' if args.plate_mode == 'one' else 'II'}C x "
+          f"{broken:g} m = {expected:.6g} J/m within 1 % ({(work - expected) / expected:.2e})")
+    if args.plate_mode == "two":
+        slip = sum(float(r["length"]) * float(r["slip"]) for r in fractures)
+        heat, friction = float(last["breakable_heat"]), float(last["breakable_frictional_work"])
+        heat_expected = args.fd * args.sigma * slip
+        fracture_expected = 0.5 * (args.fs - args.fd) * args.sigma * args.dc * broken
+        print(f"figure: frictional_heat: {heat:.6g} J/m (f_d |sigma| x measured slip {heat_expected:.6g} J/m)")
+        check(abs(heat - heat_expected) <= 0.01 * heat_expected,
+              f"heat = f_d |sigma_n| x the measured slip within 1 % ({(heat - heat_expected) / heat_expected:.2e})")
+        check(abs(friction - heat - fracture_expected) <= 0.01 * fracture_expected,
+              f"friction's fracture energy {friction - heat:.6g} J/m = 1/2 (f_s - f_d) |sigma_n| D_c x length "
+              f"= {fracture_expected:.6g} J/m within 1 %")
+
+
 def live_progress(args, command):
     """The first progress line reaches a pipe while the run is alive (flushed)."""
     import select
@@ -453,6 +497,12 @@ def main():
     parser.add_argument("--below-speed", type=float)
     parser.add_argument("--over")
     parser.add_argument("--timeout", type=float, default=60)
+    parser.add_argument("--plate-mode", choices=["one", "two"])
+    parser.add_argument("--fracture-energy", type=float)
+    parser.add_argument("--sigma", type=float, default=0)
+    parser.add_argument("--fs", type=float, default=0)
+    parser.add_argument("--fd", type=float, default=0)
+    parser.add_argument("--dc", type=float, default=0)
     parser.add_argument("dirs", nargs="*")
     args = parser.parse_intermixed_args(rest)
     command = commands[0] if commands else []
@@ -470,6 +520,7 @@ def main():
         "expect-failure": lambda: expect_failure(args, commands),
         "front": lambda: front(args),
         "live-progress": lambda: live_progress(args, command),
+        "damage-plate": lambda: damage_plate(args),
         "convergence": lambda: convergence(args, command),
         "energy-drift": lambda: energy_drift(args),
         "column-bound": lambda: column_bound(args),

@@ -49,6 +49,12 @@ namespace fracas::initial_stress
         Patterns::Double(0),
         "G_IIC^f of the main fault, constant with depth [J/m^2].");
       prm.declare_entry(
+        "Off-fault friction fracture energy",
+        "1e4",
+        Patterns::Double(0),
+        "G^{f,off} of the friction on off-fault fractures, for D_c^off = 2 G^{f,off} / "
+        "((f_s - f_d)(-sigma_yy0)) (the constant Dcoff) [J/m^2].");
+      prm.declare_entry(
         "Closeness to failure",
         "0.4",
         Patterns::Double(1e-6, 1),
@@ -67,6 +73,8 @@ namespace fracas::initial_stress
       p.gravity               = prm.get_double("Gravity");
       p.fault_fracture_energy = prm.get_double("Fault fracture energy");
       p.closeness_to_failure  = prm.get_double("Closeness to failure");
+      p.offfault_friction_energy =
+        prm.get_double("Off-fault friction fracture energy");
     }
 
     void
@@ -99,7 +107,8 @@ namespace fracas::initial_stress
               {"LcPR", state.nucleation_length},
               {"fs", p.static_friction},
               {"fd", p.dynamic_friction},
-              {"CIIp", state.shear_cohesion}};
+              {"CIIp", state.shear_cohesion},
+              {"Dcoff", state.offfault_critical_slip}};
     }
 
     void
@@ -113,7 +122,8 @@ namespace fracas::initial_stress
           << state.nucleation_length
           << " m (Griffith 4 mu G/(pi (1-nu)(tau0-tau_r)^2) = "
           << state.griffith_length
-          << " m), C_II^p = " << state.shear_cohesion / 1e6 << " MPa\n";
+          << " m), C_II^p = " << state.shear_cohesion / 1e6
+          << " MPa, D_c^off = " << state.offfault_critical_slip << " m\n";
     }
 
   private:
@@ -127,5 +137,5 @@ namespace fracas::initial_stress
     "The paper's stress at depth z (MODEL.md 2): sigma_yy0 = -(rho - rho_w) g z, "
     "sigma_xy0 from S, sigma_xx0 from psi; prints D_c, R_0, L_c, C_II^p. The .prm's "
     "expressions may use its constants R0 (R_0), Dc (D_c), Lc (the Griffith length), "
-    "LcPR (the Palmer-Rice L_c), fs, fd, CIIp (C_II^p) [SI].")
+    "LcPR (the Palmer-Rice L_c), fs, fd, CIIp (C_II^p), Dcoff (D_c^off) [SI].")
 } // namespace fracas::initial_stress

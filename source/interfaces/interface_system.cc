@@ -141,7 +141,7 @@ namespace fracas::interfaces
   {
     if (on_fault && law(core::InterfaceClass::fault))
       return core::InterfaceClass::fault;
-    if (!on_fault && law(core::InterfaceClass::breakable) &&
+    if (law(core::InterfaceClass::breakable) &&
         region->value(Point<2>(x, y)) > 0)
       return core::InterfaceClass::breakable;
     return core::InterfaceClass::glue;

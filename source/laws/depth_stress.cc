@@ -45,6 +45,9 @@ namespace fracas::laws
     s.shear_cohesion =
       (s.sigma_2 - s.sigma_1 + d * (s.sigma_1 + s.sigma_2) * std::sin(phi)) /
       (2 * d * std::cos(phi));
+    s.offfault_critical_slip =
+      2 * p.offfault_friction_energy /
+      ((p.static_friction - p.dynamic_friction) * -s.sigma_yy);
     return s;
   }
 } // namespace fracas::laws

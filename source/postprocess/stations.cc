@@ -8,6 +8,7 @@
 #include <fracas/postprocess/interface.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -138,14 +139,14 @@ namespace fracas::postprocess
         {
           double v[6];
           view.integrator().cell_velocity(l.cell, v);
-          std::vector<double> row = {view.time(),
-                                     double(l.station),
-                                     points[l.station][0],
-                                     points[l.station][1],
-                                     0,
-                                     0,
-                                     0,
-                                     0};
+          std::array<double, 8> row = {{view.time(),
+                                        double(l.station),
+                                        points[l.station][0],
+                                        points[l.station][1],
+                                        0,
+                                        0,
+                                        0,
+                                        0}};
           for (unsigned int i = 0; i < 3; ++i)
             for (unsigned int d = 0; d < 2; ++d)
               {

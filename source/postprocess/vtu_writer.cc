@@ -73,11 +73,13 @@ namespace fracas::postprocess
   } // namespace
 
   VtuPiece::VtuPiece(const std::vector<double> &coordinates,
-                     const std::size_t          n_cells)
+                     const std::size_t          n_cells,
+                     const unsigned int         nodes_per_cell)
     : n_cells(n_cells)
-    , points(9 * n_cells)
+    , nodes(nodes_per_cell)
+    , points(3 * nodes_per_cell * n_cells)
   {
-    for (std::size_t p = 0; p < 3 * n_cells; ++p)
+    for (std::size_t p = 0; p < nodes * n_cells; ++p)
       {
         points[3 * p]     = static_cast<float>(coordinates[2 * p]);
         points[3 * p + 1] = static_cast<float>(coordinates[2 * p + 1]);
@@ -88,8 +90,8 @@ namespace fracas::postprocess
   void
   VtuPiece::add_point_vector(const std::string &name, const double *nodal)
   {
-    std::vector<float> values(9 * n_cells);
-    for (std::size_t p = 0; p < 3 * n_cells; ++p)
+    std::vector<float> values(3 * nodes * n_cells);
+    for (std::size_t p = 0; p < nodes * n_cells; ++p)
       {
         values[3 * p]     = static_cast<float>(nodal[2 * p]);
         values[3 * p + 1] = static_cast<float>(nodal[2 * p + 1]);
@@ -116,19 +118,20 @@ namespace fracas::postprocess
     std::ofstream out(file_name, std::ios::binary);
     if (!out)
       throw std::runtime_error("Cannot write <" + file_name + ">.");
-    std::vector<std::int64_t> connectivity(3 * n_cells), offsets(n_cells);
-    std::vector<std::uint8_t> types(n_cells, 5); // VTK_TRIANGLE
+    std::vector<std::int64_t> connectivity(nodes * n_cells), offsets(n_cells);
+    // VTK_TRIANGLE (5) or VTK_LINE (3)
+    std::vector<std::uint8_t> types(n_cells, nodes == 3 ? 5 : 3);
     for (std::size_t k = 0; k < connectivity.size(); ++k)
       connectivity[k] = k;
     for (std::size_t c = 0; c < n_cells; ++c)
-      offsets[c] = 3 * (c + 1);
+      offsets[c] = nodes * (c + 1);
 
     out
       << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
       << header_attributes << ">\n<UnstructuredGrid>\n<FieldData>\n"
       << "<DataArray type=\"Float64\" Name=\"TIME\" NumberOfTuples=\"1\" format=\"ascii\">"
       << std::setprecision(17) << time << "</DataArray>\n</FieldData>\n"
-      << "<Piece NumberOfPoints=\"" << 3 * n_cells << "\" NumberOfCells=\""
+      << "<Piece NumberOfPoints=\"" << nodes * n_cells << "\" NumberOfCells=\""
       << n_cells << "\">\n"
       << "<Points>\n";
     write_data_array(out, "Float32", "Points", 3, points);

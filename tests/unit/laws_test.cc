@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 using namespace fracas::laws;
 
 namespace
@@ -133,4 +136,154 @@ TEST(SplitNode, OpenFacesCarryNothing)
   EXPECT_DOUBLE_EQ(t.shear, 0.0);
   EXPECT_FALSE(t.sliding);
   EXPECT_DOUBLE_EQ(state.slip_path, 0.01);
+}
+
+// ------------------------------------------------------------ cohesive point
+#include <fracas/laws/cohesive_point.h>
+
+namespace
+{
+  CohesiveParameters
+  cohesive()
+  {
+    CohesiveParameters p;
+    p.tensile_strength  = 8e6;
+    p.shear_strength    = 29.5e6;
+    p.mode_one_energy   = 1e4;
+    p.mode_two_energy   = 1e4;
+    p.static_friction   = 0.6;
+    p.dynamic_friction  = 0.2;
+    p.critical_slip     = 1.5e-3;
+    p.normal_stiffness  = 1e13;
+    p.tangent_stiffness = 1e13;
+    return p;
+  }
+
+  /// Opens a point from a to b in n steps; returns the summed mode I work.
+  double
+  open_to(const CohesiveParameters &p,
+          CohesiveState            &s,
+          double                    a,
+          double                    b,
+          int                       n = 20000)
+  {
+    double work = 0;
+    for (int k = 1; k <= n; ++k)
+      work += cohesive_point_traction(p, a + (b - a) * k / n, 0.0, s).mode_one;
+    return work;
+  }
+} // namespace
+
+TEST(CohesivePoint, QuadraticElasticLoadingToThePeak)
+{
+  const auto    p  = cohesive();
+  const double  de = p.tensile_elastic_opening();
+  CohesiveState s;
+  EXPECT_NEAR(cohesive_point_traction(p, 0.5 * de, 0, s).normal,
+              8e6 * 0.75,
+              1e-6);
+  EXPECT_NEAR(cohesive_point_traction(p, de, 0, s).normal, 8e6, 1e-6);
+  EXPECT_DOUBLE_EQ(s.damage, 0.0);
+  // The slope at zero opening is k_n, continuous with the contact penalty.
+  EXPECT_NEAR(cohesive_point_traction(p, 1e-12, 0, s).normal / 1e-12,
+              p.normal_stiffness,
+              1e-3 * p.normal_stiffness);
+  EXPECT_NEAR(cohesive_point_traction(p, -1e-6, 0, s).normal,
+              -1e-6 * p.normal_stiffness,
+              1e-6);
+}
+
+TEST(CohesivePoint, PureModeOneLoadUnloadReload)
+{
+  const auto   p  = cohesive();
+  const double de = p.tensile_elastic_opening(),
+               dc = de + p.tensile_softening_opening();
+  CohesiveState s;
+  double        work = open_to(p, s, 0, de + 0.5 * (dc - de));
+  EXPECT_NEAR(s.damage, 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(s.damage_type, 1.0);
+  // Unloading keeps the damage; the traction follows (1 - D) C_I^p g(x).
+  work += open_to(p, s, de + 0.5 * (dc - de), 0.5 * de);
+  EXPECT_NEAR(s.damage, 0.5, 1e-12);
+  EXPECT_NEAR(cohesive_point_traction(p, 0.5 * de, 0, s).normal,
+              0.5 * 8e6 * 0.75,
+              1e-6);
+  // Reloading to full breakage: the mode I work is G_IC.
+  work += open_to(p, s, 0.5 * de, 1.2 * dc);
+  EXPECT_DOUBLE_EQ(s.damage, 1.0);
+  EXPECT_NEAR(work, p.mode_one_energy, 1e-6 * p.mode_one_energy);
+  // An open broken crack carries nothing, in shear neither.
+  const auto t = cohesive_point_traction(p, 1.3 * dc, 1e-3, s);
+  EXPECT_DOUBLE_EQ(t.normal, 0.0);
+  EXPECT_DOUBLE_EQ(t.shear, 0.0);
+}
+
+TEST(CohesivePoint, PureModeTwoUnderCompressionAndResidualFriction)
+{
+  const auto   p     = cohesive();
+  const double sigma = -20e6;
+  const double normal =
+    sigma / p.normal_stiffness; // elastic overlap giving sigma
+  CohesiveState s;
+  double        mode_two = 0, friction = 0, heat = 0, slip = 0;
+  // Peak: C_II^p + f_s |sigma|.
+  const double peak    = 29.5e6 + 0.6 * 20e6;
+  const double step    = 1e-7;
+  double       largest = 0;
+  for (int k = 0; k < 200000 && s.damage < 1; ++k)
+    {
+      slip += step;
+      const auto t = cohesive_point_traction(p, normal, slip, s);
+      largest      = std::max(largest, t.shear);
+      mode_two += t.mode_two;
+      friction += t.friction;
+      heat += t.heat;
+    }
+  EXPECT_NEAR(largest, peak, 1e-3 * peak);
+  EXPECT_DOUBLE_EQ(s.damage, 1.0);
+  EXPECT_DOUBLE_EQ(s.damage_type, 0.0);
+  EXPECT_NEAR(mode_two, p.mode_two_energy, 1e-6 * p.mode_two_energy);
+  // Beyond D_c^off: residual friction f_d |sigma|, a closed broken crack.
+  for (int k = 0; k < 100000; ++k)
+    {
+      slip += step;
+      const auto t = cohesive_point_traction(p, normal, slip, s);
+      friction += t.friction;
+      heat += t.heat;
+    }
+  const auto t = cohesive_point_traction(p, normal, slip + step, s);
+  friction += t.friction;
+  heat += t.heat;
+  EXPECT_NEAR(t.shear, 0.2 * 20e6, 1e-3 * 0.2 * 20e6);
+  EXPECT_NEAR(t.normal, sigma, 1e-6);
+  // Friction work = fracture energy 1/2 (f_s - f_d) |sigma| D_c + heat f_d
+  // |sigma| s.
+  EXPECT_NEAR(friction - heat,
+              0.5 * 0.4 * 20e6 * p.critical_slip,
+              1e-3 * 0.5 * 0.4 * 20e6 * p.critical_slip);
+  EXPECT_NEAR(heat, 0.2 * 20e6 * s.slip_path, 1e-9 * heat);
+}
+
+TEST(CohesivePoint, MixedModeIsIrreversibleAndTyped)
+{
+  const auto    p  = cohesive();
+  const double  de = p.tensile_elastic_opening();
+  CohesiveState s;
+  // Open beyond the peak (D_I = 0.3), then shear without compression.
+  const double opening = de + 0.3 * p.tensile_softening_opening();
+  open_to(p, s, 0, opening, 1000);
+  EXPECT_NEAR(s.damage, 0.3, 1e-12);
+  double slip = 0;
+  for (int k = 0; k < 100000 && s.damage_two < 0.4; ++k)
+    cohesive_point_traction(p, opening, slip += 1e-7, s);
+  EXPECT_NEAR(s.damage, std::hypot(0.3, s.damage_two), 1e-12);
+  EXPECT_NEAR(s.damage_type, 0.3 / s.damage, 1e-12);
+  // Closing lowers nothing.
+  const double d = s.damage;
+  cohesive_point_traction(p, -1e-6, slip, s);
+  EXPECT_DOUBLE_EQ(s.damage, d);
+  // The cohesion left is (1 - D) C_I^p at the peak opening.
+  EXPECT_NEAR(cohesive_point_traction(p, de, slip, s).normal,
+              (1 - d) * 8e6,
+              1e-6);
 }

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace fracas::interfaces
@@ -241,6 +243,19 @@ namespace fracas::interfaces
     frame.started = true;
   }
 
+  /// Whether a point law has the split-node point function split_point<>().
+  template <typename Law, typename = void>
+  struct has_split_point : std::false_type
+  {};
+  template <typename Law>
+  struct has_split_point<
+    Law,
+    std::void_t<decltype(std::declval<Law &>()
+                           .template split_point<
+                             false>(std::size_t(), 0.0, 0.0, 0.0, 0.0))>>
+    : std::true_type
+  {};
+
   /**
    * The base of the point laws (fault, breakable): the loop, the initial
    * tractions, the stable-step bound from the law's initial stiffness, the
@@ -308,14 +323,18 @@ namespace fracas::interfaces
       derived().begin_step(input.time);
       const auto &d = *this->setup.data;
       const auto &b = this->setup.batch;
-      if (points->at_vertices)
-        {
-          if (this->accounting)
-            run_split_node_loop<true>(*points, frame, input, force, derived());
-          else
-            run_split_node_loop<false>(*points, frame, input, force, derived());
-        }
-      else if (this->accounting)
+      if constexpr (has_split_point<Derived>::value)
+        if (points->at_vertices)
+          {
+            if (this->accounting)
+              run_split_node_loop<true>(
+                *points, frame, input, force, derived());
+            else
+              run_split_node_loop<false>(
+                *points, frame, input, force, derived());
+            return;
+          }
+      if (this->accounting)
         run_point_loop<true>(d, *points, b, frame, input.u, force, derived());
       else
         run_point_loop<false>(d, *points, b, frame, input.u, force, derived());

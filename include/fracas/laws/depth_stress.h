@@ -18,6 +18,8 @@ namespace fracas::laws
     double shear_modulus         = 30e9; ///< mu [Pa]
     double poisson_ratio         = 0.25; ///< nu [-]
     double closeness_to_failure  = 0.4;  ///< d_MC [-]
+    double offfault_friction_energy =
+      1e4; ///< G^{f,off} of the off-fault friction [J/m^2]
   };
 
   /// What the depth model gives (stresses tension positive) [Pa, m].
@@ -33,6 +35,8 @@ namespace fracas::laws
       0; ///< L_c = (1 + nu) / pi (tau_p - tau_r) mu D_c / (tau0 - tau_r)^2
     double griffith_length = 0; ///< 4 mu G / (pi (1 - nu) (tau0 - tau_r)^2)
     double shear_cohesion  = 0; ///< C_II^p from d_MC (MODEL.md section 4)
+    double offfault_critical_slip =
+      0; ///< D_c^off = 2 G^{f,off} / ((f_s - f_d)(-sigma_yy))
   };
 
   /// Evaluates MODEL.md sections 2-4 for the given depth and S.

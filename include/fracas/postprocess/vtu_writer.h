@@ -10,19 +10,22 @@ namespace fracas::postprocess
 {
   /**
    * A VTK XML unstructured grid of independent triangles (each cell its own
-   * three points, as in FDEM), with point and cell arrays, written as
+   * three points, as in FDEM) or line segments (fracture traces), with point
+   * and cell arrays, written as
    * base64-encoded binary inside well-formed XML. Float32 arrays: enough for
    * viewing; exact values come from the receivers and statistics.
    */
   class VtuPiece
   {
   public:
-    /// @p coordinates: 6 per cell, node-major (x0, y0, x1, y1, x2, y2).
+    /// @p coordinates: 2 nodes_per_cell per cell, node-major (x0, y0, x1,
+    /// y1, ...); triangles (3 nodes) or line segments (2 nodes).
     explicit VtuPiece(const std::vector<double> &coordinates,
-                      std::size_t                n_cells);
+                      std::size_t                n_cells,
+                      unsigned int               nodes_per_cell = 3);
 
-    /// A 2-vector per point, from a nodal array of 6 per cell (written with z =
-    /// 0).
+    /// A 2-vector per point, from a nodal array of 2 nodes_per_cell per cell
+    /// (written with z = 0).
     void
     add_point_vector(const std::string &name, const double *nodal);
 
@@ -48,6 +51,7 @@ namespace fracas::postprocess
 
   private:
     std::size_t                     n_cells;
+    unsigned int                    nodes;
     std::vector<float>              points;
     std::vector<std::string>        point_names, cell_names;
     std::vector<std::vector<float>> point_data, cell_data;

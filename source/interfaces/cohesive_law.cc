@@ -1,0 +1,285 @@
+// The breakable off-fault interfaces: the paper's cohesive law with
+// mixed-mode damage, then friction and contact (MODEL.md section 4).
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <fracas/base/input_error.h>
+#include <fracas/base/parameters.h>
+#include <fracas/interfaces/point_law.h>
+#include <fracas/laws/cohesive_point.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+namespace fracas::interfaces
+{
+  namespace Patterns = dealii::Patterns;
+
+  /**
+   * Every point of the batch: laws::cohesive_point_traction on the elastic
+   * jump from the stress-free state (the initial tractions included through
+   * the initial opening sigma_n0 / k_n and slip tau0 / k_t), k = factor E / h
+   * per interface. The parameters are functions of x, y (evaluated once;
+   * stored per point only if they vary). Per point: the state (every step),
+   * the activation time and damage type (when they change), and with energy
+   * accounting the work of each mechanism.
+   */
+  class Cohesive : public PointLaw<Cohesive, BreakableLaw>
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm)
+    {
+      const auto entry =
+        [&](const char *name, const char *value, const std::string &help) {
+          prm.declare_entry(name, value, Patterns::Anything(), help);
+        };
+      const std::string expression =
+        ", a muparser expression of x, y [m] with the initial-stress model's constants "
+        "(the depth model: R0, Dc, Lc, fs, fd, CIIp, Dcoff).";
+      entry("Tensile strength",
+            "8e6",
+            "Peak tensile cohesion C_I^p [Pa]" + expression);
+      entry("Shear strength",
+            "CIIp",
+            "Peak shear cohesion C_II^p [Pa]" + expression);
+      entry("Mode I fracture energy", "1e4", "G_IC^c [J/m^2]" + expression);
+      entry("Mode II fracture energy", "1e4", "G_IIC^c [J/m^2]" + expression);
+      entry("Static friction",
+            "fs",
+            "f_s of broken interfaces [-]" + expression);
+      entry("Dynamic friction",
+            "fd",
+            "f_d of broken interfaces [-]" + expression);
+      entry("Critical slip distance",
+            "Dcoff",
+            "D_c^off of the friction [m]" + expression);
+      prm.declare_entry(
+        "Elastic loading factor",
+        "100",
+        Patterns::Double(1e-3, 1e8),
+        "k h / E of the elastic loading, normal and shear [-] (enters the "
+        "stable time step).");
+    }
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm) override
+    {
+      const std::string path     = "Interfaces/cohesive/";
+      const char       *names[7] = {"Tensile strength",
+                                    "Shear strength",
+                                    "Mode I fracture energy",
+                                    "Mode II fracture energy",
+                                    "Static friction",
+                                    "Dynamic friction",
+                                    "Critical slip distance"};
+      for (unsigned int k = 0; k < 7; ++k)
+        {
+          expressions[k]     = prm.get(names[k]);
+          parameter_names[k] = path + names[k];
+          (void)parse_expression(parameter_names[k], expressions[k], constants);
+        }
+      loading_factor = prm.get_double("Elastic loading factor");
+    }
+
+    std::vector<EnergyTerm>
+    energy_terms() const override
+    {
+      if (!accounting)
+        return {};
+      return {{"breakable_work", reported_integral(frame.dissipated)},
+              {"breakable_mode_one", reported_integral(mode_one)},
+              {"breakable_mode_two", reported_integral(mode_two)},
+              {"breakable_frictional_work", reported_integral(friction_work)},
+              {"breakable_heat", reported_integral(heat)}};
+    }
+
+    void
+    set_accounting(const bool on) override
+    {
+      PointLaw::set_accounting(on);
+      const std::size_t n = on ? points->n() : 0;
+      for (auto *v : {&mode_one, &mode_two, &friction_work, &heat})
+        v->assign(n, 0.0);
+      if (on)
+        {
+          add_field("mode_one_work", &mode_one);
+          add_field("mode_two_work", &mode_two);
+          add_field("frictional_work", &friction_work);
+          add_field("heat", &heat);
+        }
+    }
+
+    std::size_t
+    streamed_bytes() const override
+    {
+      // Per interface: cells, nodes, normal, size; per point: geometry
+      // (s, weight), the frame's 4 tractions, 6 state values.
+      return std::size_t(setup.batch.size()) * (8 + 4 + 2 * 8 + 8) +
+             points->n() * (8 + 4 * 8 + 6 * 8);
+    }
+
+    // The point-law contract (see PointLaw).
+    void
+    initialize_points()
+    {
+      const std::size_t n = points->n();
+      for (auto *v : {&plastic_slip,
+                      &slip_path,
+                      &damage_one,
+                      &damage_two,
+                      &damage,
+                      &damage_type,
+                      &opening_out,
+                      &slip_out})
+        v->assign(n, 0.0);
+      activation.assign(n, std::numeric_limits<double>::quiet_NaN());
+      stiffness.resize(setup.batch.size());
+      const double youngs = setup.material.youngs_modulus();
+      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+        stiffness[i - setup.batch.begin] =
+          loading_factor * youngs / setup.data->interfaces.size[i];
+      evaluate_parameters();
+      add_field("damage", &damage);
+      add_field("damage_type", &damage_type);
+      add_field("activation_time", &activation);
+      add_field("opening", &opening_out);
+      add_field("slip", &slip_out);
+    }
+
+    std::array<double, 2>
+    initial_stiffness(const std::size_t p) const
+    {
+      const double k = stiffness[p / points->n_per_interface];
+      return {{k, k}};
+    }
+
+    void
+    begin_step(const double time)
+    {
+      current_time = time;
+    }
+
+    template <bool energy>
+    PointTraction
+    point(const std::size_t p, const double opening, const double slip)
+    {
+      laws::CohesiveParameters law = parameters(p);
+      const double             k   = stiffness[p / points->n_per_interface];
+      law.normal_stiffness = law.tangent_stiffness = k;
+      laws::CohesiveState state{plastic_slip[p],
+                                slip_path[p],
+                                damage_one[p],
+                                damage_two[p],
+                                damage[p],
+                                damage_type[p],
+                                false};
+      // The elastic jump from the stress-free state: the initial tractions
+      // are carried by an initial elastic opening and slip.
+      const double total_opening = frame.sigma_n0[p] / k + opening,
+                   total_slip    = frame.tau0[p] / k + slip;
+      const laws::CohesiveTraction t =
+        laws::cohesive_point_traction(law, total_opening, total_slip, state);
+      if (state.damage > 0 && std::isnan(activation[p]))
+        activation[p] = current_time;
+      plastic_slip[p] = state.plastic_slip;
+      slip_path[p]    = state.slip_path;
+      damage_one[p]   = state.damage_one;
+      damage_two[p]   = state.damage_two;
+      damage[p]       = state.damage;
+      damage_type[p]  = state.damage_type;
+      opening_out[p]  = opening;
+      slip_out[p]     = state.plastic_slip;
+      if constexpr (energy)
+        {
+          mode_one[p] += t.mode_one;
+          mode_two[p] += t.mode_two;
+          friction_work[p] += t.friction;
+          heat[p] += t.heat;
+        }
+      return {t.normal, t.shear};
+    }
+
+  private:
+    /// Evaluates the seven expressions at every point; keeps one set if they
+    /// do not vary.
+    void
+    evaluate_parameters()
+    {
+      std::array<std::unique_ptr<dealii::FunctionParser<2>>, 7> f;
+      for (unsigned int k = 0; k < 7; ++k)
+        f[k] = parse_expression(parameter_names[k], expressions[k], constants);
+      per_point.clear();
+      bool uniform = true;
+      for (std::size_t p = 0; p < points->n(); ++p)
+        {
+          const dealii::Point<2>   x(points->x[p], points->y[p]);
+          laws::CohesiveParameters c;
+          double                  *values[7] = {&c.tensile_strength,
+                                                &c.shear_strength,
+                                                &c.mode_one_energy,
+                                                &c.mode_two_energy,
+                                                &c.static_friction,
+                                                &c.dynamic_friction,
+                                                &c.critical_slip};
+          for (unsigned int k = 0; k < 7; ++k)
+            {
+              *values[k] = f[k]->value(x);
+              require(*values[k] > 0 || (k == 5 && *values[k] >= 0),
+                      parameter_names[k] + " = <" + expressions[k] + "> is " +
+                        format_number(*values[k]) + " at (" +
+                        format_number(x[0]) + ", " + format_number(x[1]) +
+                        ") m: must be > 0.");
+            }
+          uniform =
+            uniform && (per_point.empty() || same(c, per_point.front()));
+          per_point.push_back(c);
+        }
+      if (uniform && !per_point.empty())
+        per_point.resize(1);
+    }
+
+    static bool
+    same(const laws::CohesiveParameters &a, const laws::CohesiveParameters &b)
+    {
+      return a.tensile_strength == b.tensile_strength &&
+             a.shear_strength == b.shear_strength &&
+             a.mode_one_energy == b.mode_one_energy &&
+             a.mode_two_energy == b.mode_two_energy &&
+             a.static_friction == b.static_friction &&
+             a.dynamic_friction == b.dynamic_friction &&
+             a.critical_slip == b.critical_slip;
+    }
+
+    const laws::CohesiveParameters &
+    parameters(const std::size_t p) const
+    {
+      return per_point.size() == 1 ? per_point.front() : per_point[p];
+    }
+
+    std::array<std::string, 7> expressions, parameter_names;
+    double                     loading_factor = 100, current_time = 0;
+    std::vector<laws::CohesiveParameters> per_point; ///< one if uniform
+    std::vector<double>                   stiffness; ///< k per interface [Pa/m]
+    // Per point, every step:
+    std::vector<double> plastic_slip, slip_path, damage_one, damage_two, damage,
+      opening_out, slip_out;
+    // Per point, when they change:
+    std::vector<double> damage_type, activation;
+    // Per point, with energy accounting only:
+    std::vector<double> mode_one, mode_two, friction_work, heat;
+  };
+
+  FRACAS_REGISTER_BREAKABLE_LAW(
+    Cohesive,
+    "cohesive",
+    "The paper's cohesive law (MODEL.md 4): quadratic elastic loading to the peak "
+    "tensile cohesion C_I^p (Munjiza), linear elastic loading in shear to C_II^p + "
+    "f_s |sigma_n|, linear softening after the peaks with mixed-mode damage "
+    "D = min(1, sqrt(D_I^2 + D_II^2)) (irreversible, type D_T = D_I / D), slip-weakening "
+    "friction f_s -> f_d over D_c^off on the slip, penalty contact; open broken cracks "
+    "carry nothing. Parameters default to the depth model's.")
+} // namespace fracas::interfaces
