@@ -146,6 +146,8 @@ namespace fracas::interfaces
       add_field("damage", &damage);
       add_field("damage_type", &damage_type);
       add_field("activation_time", &activation);
+      // Opening and slip are kept up to date where the cohesion weakens
+      // (D > 0), the points the fracture output shows.
       add_field("opening", &opening_out);
       add_field("slip", &slip_out);
     }
@@ -165,18 +167,35 @@ namespace fracas::interfaces
 
     template <bool energy>
     PointTraction
-    point(const std::size_t p, const double opening, const double slip)
+    point(const std::size_t p, const std::size_t b, const double opening, const double slip)
+    {
+      const double k = stiffness[b];
+      // Fast path: an intact point (D = 0 means no plastic slip and no
+      // weakening yet) in compression that sticks changes no state.
+      if (damage[p] == 0)
+        {
+          const double normal = frame.sigma_n0[p] + k * opening;
+          if (normal < 0)
+            {
+              const double                    shear = frame.tau0[p] + k * slip;
+              const laws::CohesiveParameters &c     = parameters(p);
+              if (std::abs(shear) <= c.shear_strength - c.static_friction * normal)
+                return {normal, shear};
+            }
+        }
+      return general_point<energy>(p, k, opening, slip);
+    }
+
+  private:
+    /// Any point: the full law, its state updated.
+    template <bool energy>
+    PointTraction
+    general_point(const std::size_t p, const double k, const double opening, const double slip)
     {
       laws::CohesiveParameters law = parameters(p);
-      const double             k   = stiffness[p / points->n_per_interface];
       law.normal_stiffness = law.tangent_stiffness = k;
-      laws::CohesiveState state{plastic_slip[p],
-                                slip_path[p],
-                                damage_one[p],
-                                damage_two[p],
-                                damage[p],
-                                damage_type[p],
-                                false};
+      laws::CohesiveState state{plastic_slip[p], slip_path[p], damage_one[p],
+                                damage_two[p],   damage[p],    damage_type[p], false};
       // The elastic jump from the stress-free state: the initial tractions
       // are carried by an initial elastic opening and slip.
       const double total_opening = frame.sigma_n0[p] / k + opening,
@@ -203,7 +222,6 @@ namespace fracas::interfaces
       return {t.normal, t.shear};
     }
 
-  private:
     /// Evaluates the seven expressions at every point; keeps one set if they
     /// do not vary.
     void

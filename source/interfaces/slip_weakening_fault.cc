@@ -423,8 +423,9 @@ namespace fracas::interfaces
     template <bool energy>
     PointTraction
     point(const std::size_t p,
-          const double      opening,
-          const double      tangential_jump)
+          const std::size_t,
+          const double opening,
+          const double tangential_jump)
     {
       const laws::SlipWeakening friction{friction_s[p],
                                          friction_d[p],

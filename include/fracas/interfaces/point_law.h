@@ -84,8 +84,9 @@ namespace fracas::interfaces
    * The one loop of every point law over a batch: forms the jump at each
    * integration point in the edge frame (opening along n, slip along
    * t = (n_y, -n_x)), calls the law's point function
-   * law.point<energy>(p, opening, slip) (inlined: no virtual call per point),
-   * applies the change of traction T - T0 to both cells' nodes with the
+   * law.point<energy>(p, b, opening, slip) (inlined: no virtual call per point),
+   * (p the point, b the interface within the batch), applies the change of
+   * traction T - T0 to both cells' nodes with the
    * edge's shape functions, and, if @p energy, accumulates the work by the
    * leapfrog energy identity (each point's W; the work on the cells over the
    * points whose minus cell is owned here).
@@ -123,9 +124,7 @@ namespace fracas::interfaces
             const double      jx = (1 - s) * ja[0] + s * jb[0],
                          jy      = (1 - s) * ja[1] + s * jb[1];
             const PointTraction t =
-              law.template point<energy>(p,
-                                         jx * nx + jy * ny,
-                                         jx * tx + jy * ty);
+              law.template point<energy>(p, b, jx * nx + jy * ny, jx * tx + jy * ty);
             // The change of traction, on the minus side, in x, y.
             const double dn = t.normal - frame.sigma_n0[p],
                          dt = t.shear - frame.tau0[p];
@@ -260,8 +259,9 @@ namespace fracas::interfaces
    * The base of the point laws (fault, breakable): the loop, the initial
    * tractions, the stable-step bound from the law's initial stiffness, the
    * generic energy terms and the fields by name. Derived provides
-   *   template <bool energy> PointTraction point(std::size_t p, double
-   *   opening, double slip);   the point function (total tractions)
+   *   template <bool energy> PointTraction point(std::size_t p, std::size_t
+   *   k, double opening, double slip);   the point function (total
+   *   tractions) at point p of the batch's k-th interface
    *   void begin_step(double time);         before each batch evaluation
    *   std::array<double, 2> initial_stiffness(std::size_t p) const;  k_n,
    *   k_t [Pa/m] before anything slips, for the stable step
