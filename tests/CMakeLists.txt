@@ -76,8 +76,9 @@ bad_input(mesh-file-missing "Mesh/File name: cannot open <no_such_mesh.msh>" ${S
 bad_input(dt-above-bound "Time/Time step = 0.01 s is above the stable bound" ${SMALL} --set "Time/Time step=0.01"
   --output output-bad-dt)
 bad_input(unknown-option "Unknown option.*frobnicate" ${SMALL} --frobnicate)
-bad_input(fault-one-point "Points per edge = 1 with Interfaces/Fault law = slip weakening: the fault needs 2"
-  --validate ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm --set "Interfaces/Points per edge=1")
+bad_input(fault-one-point "Points per edge = 1 with Interfaces/Fault law = slip weakening on edge points .Traction = elastic loading.: the fault needs 2"
+  --validate ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm --set "Interfaces/Points per edge=1"
+  --set "Interfaces/slip weakening/Traction=elastic loading")
 bad_input(fault-bad-friction "Static friction = <.*> does not parse: .*Missing parenthesis"
   --validate ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm
   --set "Interfaces/slip weakening/Static friction=if(abs(x) < 1, 0.6")
@@ -327,7 +328,7 @@ foreach(model "weak patch" "smooth weak patch")
   string(REPLACE " " "-" tag ${model})
   fracas_test(fault/nucleation-${tag} ${CMAKE_COMMAND} -DFRACAS=${FRACAS}
     -DCHECK=${Python3_EXECUTABLE}$<SEMICOLON>${CMAKE_CURRENT_SOURCE_DIR}/check.py
-    -DPRM=${CMAKE_SOURCE_DIR}/prm/depth-2km-S0.7-no-damage.prm -DOUT=output-nucleation-${tag}
+    -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/nucleation-2km-S0.7.prm -DOUT=output-nucleation-${tag}
     "-DCOUPLING=interior penalty"
     "-DEXTRA=--set$<SEMICOLON>Mesh/Rectangle/Fault element size=0.2$<SEMICOLON>--set$<SEMICOLON>Time/End time=${NUCLEATION_END_${tag}}$<SEMICOLON>--set$<SEMICOLON>Output/Interval=0.5$<SEMICOLON>--set$<SEMICOLON>Interfaces/slip weakening/Nucleation/Model=${model}$<SEMICOLON>--set$<SEMICOLON>Interfaces/slip weakening/Nucleation/${model}/Length=3000"
     "-DCHECK_ARGS=front$<SEMICOLON>--at$<SEMICOLON>${NUCLEATION_FRONTS_${tag}}$<SEMICOLON>--rtol$<SEMICOLON>0.1$<SEMICOLON>--below-speed$<SEMICOLON>3333$<SEMICOLON>--over$<SEMICOLON>${NUCLEATION_SUBSHEAR_${tag}}"

@@ -27,6 +27,12 @@ Subcommands (the command to test follows `--`):
                                            speed over [T0, T1] below C
   live-progress --timeout S -- CMD...      CMD's first progress line arrives
                                            through a pipe while CMD still runs
+  finite-run [--end-time T --max-speed V --rtol R --max-interpenetration M] DIR
+                                           a hard case stayed finite and bounded
+  damage-case --min-share S --over A:B --r0 R0 --cs CS DAMAGE_DIR TWIN_DIR
+                                           fractures mostly on the extensional
+                                           side, none in the high-cohesion twin,
+                                           the damage run slower over A-B R_0
   damage-plate --plate-mode one|two --fracture-energy G [--sigma S --fs F --fd F --dc D] DIR
                                            every breakable interface broke (D >=
                                            0.99), the mode's cohesive work is G x
@@ -365,6 +371,78 @@ def damage_plate(args):
               f"= {fracture_expected:.6g} J/m within 1 %")
 
 
+def statistics_rows(directory):
+    with open(os.path.join(directory, "statistics.csv")) as f:
+        return list(csv.DictReader(f))
+
+
+def finite_run(args):
+    """A hard case: the run reached its end, every statistic stayed finite, the
+    largest particle speed and the energy residual are printed and bounded."""
+    rows = statistics_rows(args.dirs[0])
+    check(len(rows) > 1, f"{len(rows)} statistics rows")
+    bad = [k for r in rows for k, v in r.items() if v is not None and v != "" and not math.isfinite(float(v))]
+    check(not bad, f"every statistic finite ({len(bad)} not: {sorted(set(bad))[:5]})")
+    speed = max(float(r["max_speed"]) for r in rows)
+    residual = max(abs(float(r["energy_balance_residual"])) for r in rows)
+    print(f"figure: max_particle_speed: {speed:.6g} m/s")
+    print(f"figure: max_energy_residual: {residual:.3e} -")
+    if args.end_time:
+        check(float(rows[-1]["time"]) >= args.end_time * (1 - 1e-6),
+              f"reached t = {float(rows[-1]['time']):.5g} s (end {args.end_time:g} s)")
+    check(speed <= args.max_speed, f"max particle speed {speed:.4g} <= {args.max_speed:g} m/s")
+    check(residual <= args.rtol, f"energy residual {residual:.3e} <= {args.rtol:g}")
+    if args.max_interpenetration is not None:
+        overlap = max(float(r["max_interpenetration"]) for r in rows)
+        print(f"figure: max_interpenetration: {overlap:.4g} m")
+        check(overlap <= args.max_interpenetration,
+              f"interpenetration {overlap:.4g} m <= {args.max_interpenetration:g} m")
+
+
+def rupture_time_at(directory, x):
+    """t_slip_rate at |x| on each side, interpolated between the run's own points."""
+    with open(os.path.join(directory, "fault", "rupture_time.csv")) as f:
+        rows = sorted((float(r["x"]), float(r["t_slip_rate"])) for r in csv.DictReader(f))
+    xs, ts = [r[0] for r in rows], [r[1] for r in rows]
+
+    def at(value):
+        for i in range(len(xs) - 1):
+            if xs[i] <= value <= xs[i + 1]:
+                return ts[i] + (ts[i + 1] - ts[i]) * (value - xs[i]) / (xs[i + 1] - xs[i])
+        return math.nan
+    return at(x), at(-x)
+
+
+def damage_case(args):
+    """The low-resolution case study: fractures mostly on the extensional side,
+    the high-cohesion twin with none, and a slower rupture with damage."""
+    damage, twin = args.dirs
+    last = statistics_rows(damage)[-1]
+    share = float(last["fracture_extensional_share"])
+    print(f"figure: fracture_length: {float(last['fracture_length']):.6g} m")
+    print(f"figure: fracture_extensional_share: {share:.4f} -")
+    print(f"figure: fracture_fraction_tensile: {float(last['fracture_fraction_tensile']):.4f} -")
+    check(float(last["fracture_length"]) > 0, "the damage run activated fractures")
+    check(share >= args.min_share, f"extensional share {share:.3f} >= {args.min_share:g}")
+    twin_last = statistics_rows(twin)[-1]
+    check(float(twin_last["fractures_activated"]) == 0,
+          f"the high-cohesion twin activated {float(twin_last['fractures_activated']):g} interfaces (0 expected)")
+    a, b = (float(v) * args.r0 for v in args.over.split(":"))
+    for name, directory in (("damage", damage), ("twin", twin)):
+        print(f"{name}: t_r at {a / args.r0:g} and {b / args.r0:g} R_0: {rupture_time_at(directory, a)}, "
+              f"{rupture_time_at(directory, b)}")
+    for side in (0, 1):
+        speeds = []
+        for directory in (damage, twin):
+            ta, tb = rupture_time_at(directory, a)[side], rupture_time_at(directory, b)[side]
+            speeds.append((b - a) / (tb - ta) / args.cs if tb > ta else math.inf)
+        label = "x > 0" if side == 0 else "x < 0"
+        print(f"figure: mean_rupture_speed_{'right' if side == 0 else 'left'}: damage {speeds[0]:.4f}, "
+              f"no damage {speeds[1]:.4f} c_s over {args.over} R_0")
+        check(math.isfinite(speeds[0]) and speeds[0] < speeds[1],
+              f"{label}: the damage run is slower over {args.over} R_0 ({speeds[0]:.3f} < {speeds[1]:.3f} c_s)")
+
+
 def live_progress(args, command):
     """The first progress line reaches a pipe while the run is alive (flushed)."""
     import select
@@ -498,6 +576,12 @@ def main():
     parser.add_argument("--over")
     parser.add_argument("--timeout", type=float, default=60)
     parser.add_argument("--plate-mode", choices=["one", "two"])
+    parser.add_argument("--end-time", type=float)
+    parser.add_argument("--max-speed", type=float, default=math.inf)
+    parser.add_argument("--max-interpenetration", type=float)
+    parser.add_argument("--min-share", type=float, default=0.5)
+    parser.add_argument("--r0", type=float)
+    parser.add_argument("--cs", type=float)
     parser.add_argument("--fracture-energy", type=float)
     parser.add_argument("--sigma", type=float, default=0)
     parser.add_argument("--fs", type=float, default=0)
@@ -521,6 +605,8 @@ def main():
         "front": lambda: front(args),
         "live-progress": lambda: live_progress(args, command),
         "damage-plate": lambda: damage_plate(args),
+        "finite-run": lambda: finite_run(args),
+        "damage-case": lambda: damage_case(args),
         "convergence": lambda: convergence(args, command),
         "energy-drift": lambda: energy_drift(args),
         "column-bound": lambda: column_bound(args),

@@ -167,7 +167,10 @@ namespace fracas::interfaces
 
     template <bool energy>
     PointTraction
-    point(const std::size_t p, const std::size_t b, const double opening, const double slip)
+    point(const std::size_t p,
+          const std::size_t b,
+          const double      opening,
+          const double      slip)
     {
       const double k = stiffness[b];
       // Fast path: an intact point (D = 0 means no plastic slip and no
@@ -179,7 +182,8 @@ namespace fracas::interfaces
             {
               const double                    shear = frame.tau0[p] + k * slip;
               const laws::CohesiveParameters &c     = parameters(p);
-              if (std::abs(shear) <= c.shear_strength - c.static_friction * normal)
+              if (std::abs(shear) <=
+                  c.shear_strength - c.static_friction * normal)
                 return {normal, shear};
             }
         }
@@ -190,12 +194,20 @@ namespace fracas::interfaces
     /// Any point: the full law, its state updated.
     template <bool energy>
     PointTraction
-    general_point(const std::size_t p, const double k, const double opening, const double slip)
+    general_point(const std::size_t p,
+                  const double      k,
+                  const double      opening,
+                  const double      slip)
     {
       laws::CohesiveParameters law = parameters(p);
       law.normal_stiffness = law.tangent_stiffness = k;
-      laws::CohesiveState state{plastic_slip[p], slip_path[p], damage_one[p],
-                                damage_two[p],   damage[p],    damage_type[p], false};
+      laws::CohesiveState state{plastic_slip[p],
+                                slip_path[p],
+                                damage_one[p],
+                                damage_two[p],
+                                damage[p],
+                                damage_type[p],
+                                false};
       // The elastic jump from the stress-free state: the initial tractions
       // are carried by an initial elastic opening and slip.
       const double total_opening = frame.sigma_n0[p] / k + opening,

@@ -10,7 +10,9 @@
 #include <fracas/interfaces/interface_law.h>
 #include <fracas/interfaces/springs.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace fracas::interfaces
 {
@@ -199,19 +201,24 @@ namespace fracas::interfaces
     /// @p cell_stress (computed once per step by the cell pass), or, if it is
     /// nullptr, computed from um, up (the probe of the stable-step bound).
     auto
-    kernel(const double *cell_stress) const
+    kernel(const double *cell_stress, double *symmetry_sum = nullptr) const
     {
-      return [this, cell_stress](std::uint32_t i,
-                                 const double *um,
-                                 const double *up,
-                                 double       *fm,
-                                 double       *fp) {
-        const core::Interfaces &in          = setup.data->interfaces;
-        const std::uint8_t     *nodes       = &in.nodes[4 * std::size_t(i)];
-        const double            half_length = 0.5 * in.length[i];
-        const double            nx          = in.normal[2 * std::size_t(i)],
-                     ny                     = in.normal[2 * std::size_t(i) + 1];
-
+      const core::Interfaces &in    = setup.data->interfaces;
+      const std::uint32_t     begin = setup.batch.begin;
+      return [this, &in, begin, cell_stress, symmetry_sum](std::uint32_t i,
+                                                           const double *um,
+                                                           const double *up,
+                                                           double       *fm,
+                                                           double       *fp)
+        __attribute__((always_inline))
+      {
+        const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
+        const unsigned int  ma = 2 * nodes[0], mb = 2 * nodes[1];
+        const unsigned int  pa = 2 * nodes[2], pb = 2 * nodes[3];
+        const double        half_length = 0.5 * in.length[i];
+        const double        nx          = in.normal[2 * std::size_t(i)],
+                     ny                 = in.normal[2 * std::size_t(i) + 1];
+        const double kl                 = k_length[i - begin];
         // Consistency: the minus side is pulled by the average traction.
         double t[2];
         if (cell_stress)
@@ -222,27 +229,46 @@ namespace fracas::interfaces
                            t);
         else
           average_traction(i, um, up, t);
-        // Symmetry: S = C : sym(J (x) n), J = int (u_minus - u_plus) ds.
+        // The jumps at the ends, the consistency and penalty forces, and
+        // J = int (u_minus - u_plus) ds for the symmetry term.
         double J[2];
         for (unsigned int d = 0; d < 2; ++d)
           {
-            J[d] = -half_length * (up[2 * nodes[2] + d] - um[2 * nodes[0] + d] +
-                                   up[2 * nodes[3] + d] - um[2 * nodes[1] + d]);
-            fm[2 * nodes[0] + d] += half_length * t[d];
-            fm[2 * nodes[1] + d] += half_length * t[d];
-            fp[2 * nodes[2] + d] -= half_length * t[d];
-            fp[2 * nodes[3] + d] -= half_length * t[d];
+            const double ja = up[pa + d] - um[ma + d],
+                         jb = up[pb + d] - um[mb + d];
+            const double fa = half_length * t[d] +
+                              kl * (quadrature.aa * ja + quadrature.ab * jb);
+            const double fb = half_length * t[d] +
+                              kl * (quadrature.ab * ja + quadrature.bb * jb);
+            fm[ma + d] += fa;
+            fm[mb + d] += fb;
+            fp[pa + d] -= fa;
+            fp[pb + d] -= fb;
+            J[d] = -half_length * (ja + jb);
           }
+        // Symmetry: S = C : sym(J (x) n).
         const double exx = J[0] * nx, eyy = J[1] * ny,
                      exy  = 0.5 * (J[0] * ny + J[1] * nx);
         const double S[3] = {lambda * (exx + eyy) + 2 * mu * exx,
                              lambda * (exx + eyy) + 2 * mu * eyy,
                              2 * mu * exy};
-        add_symmetry_forces(in.cell_minus[i], S, fm);
-        add_symmetry_forces(in.cell_plus[i], S, fp);
-
-        add_spring_forces(
-          quadrature, k_length[i - setup.batch.begin], nodes, um, up, fm, fp);
+        if (symmetry_sum)
+          {
+            // Summed per cell and applied once (the gradients are constant
+            // per cell): see add_forces().
+            double *sm = symmetry_sum + 3 * std::size_t(in.cell_minus[i]);
+            double *sp = symmetry_sum + 3 * std::size_t(in.cell_plus[i]);
+            for (unsigned int k = 0; k < 3; ++k)
+              {
+                sm[k] += S[k];
+                sp[k] += S[k];
+              }
+          }
+        else
+          {
+            add_symmetry_forces(in.cell_minus[i], S, fm);
+            add_symmetry_forces(in.cell_plus[i], S, fp);
+          }
       };
     }
 
@@ -276,6 +302,33 @@ namespace fracas::interfaces
     needs_cell_stress() const override
     {
       return true;
+    }
+
+    /**
+     * The consistency and penalty terms per interface; the symmetry term
+     * 1/2 S . grad N_k of every interface of a cell summed first (S per
+     * cell) and applied once per owned cell, as its gradients are constant:
+     * one read of them per cell instead of one per interface side.
+     */
+    void
+    add_forces(const ForceInput &input, double *force) override
+    {
+      const core::OfflineData &data = *setup.data;
+      symmetry_sum.resize(3 * std::size_t(data.cells.n_total()));
+      const std::uint32_t *minus = data.interfaces.cell_minus.data();
+      const std::uint32_t *plus  = data.interfaces.cell_plus.data();
+      const auto kernel = this->kernel(input.cell_stress, symmetry_sum.data());
+      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+        {
+          const std::size_t m = 6 * std::size_t(minus[i]),
+                            p = 6 * std::size_t(plus[i]);
+          kernel(i, input.u + m, input.u + p, force + m, force + p);
+        }
+      for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
+        add_symmetry_forces(c,
+                            &symmetry_sum[3 * std::size_t(c)],
+                            force + 6 * std::size_t(c));
+      std::fill(symmetry_sum.begin(), symmetry_sum.end(), 0.0);
     }
 
     double
@@ -385,7 +438,8 @@ namespace fracas::interfaces
     }
 
   private:
-    double lambda = 0, mu = 0;
+    double              lambda = 0, mu = 0;
+    std::vector<double> symmetry_sum; ///< S summed over each cell's interfaces
   };
 
 

@@ -114,12 +114,15 @@ namespace fracas::interfaces
       {
         laws[k(core::InterfaceClass::fault)] = create_law<FaultLawRegistry>(
           prm, fault_name, "Interfaces/Fault law", constants);
+        // Split nodes act at the vertices; a fault law on edge points needs 2.
         require(
-          points_per_edge == 2,
+          points_per_edge == 2 ||
+            laws[k(core::InterfaceClass::fault)]->split_nodes(),
           "Interfaces/Points per edge = 1 with Interfaces/Fault law = " +
             fault_name +
-            ": the fault needs 2; with the midpoint alone a slip that changes sign along an edge "
-            "is unresisted (TPV3-2D came out 125-140 % off in rupture time).");
+            " on edge points (Traction = elastic loading): the fault needs 2; with the midpoint "
+            "alone a slip that changes sign along an edge is unresisted (TPV3-2D came out "
+            "125-140 % off in rupture time).");
       }
     if (breakable_name != "none")
       laws[k(core::InterfaceClass::breakable)] =

@@ -119,10 +119,11 @@ namespace fracas::postprocess
       for (const std::string &x :
            Utilities::split_string_list(prm.get("Receivers")))
         receiver_x.push_back(Utilities::string_to_double(x));
-      every          = prm.get_integer("Every n steps");
-      field_interval = evaluate_expression("Postprocessors/fault/Slip rate field interval",
-                                           prm.get("Slip rate field interval"),
-                                           constants);
+      every = prm.get_integer("Every n steps");
+      field_interval =
+        evaluate_expression("Postprocessors/fault/Slip rate field interval",
+                            prm.get("Slip rate field interval"),
+                            constants);
       require(field_interval >= 0,
               "Postprocessors/fault/Slip rate field interval: must be >= 0.");
     }

@@ -156,6 +156,7 @@ namespace fracas::postprocess
       statistics.add("breakable_length", breakable_length);
       statistics.add("fraction_tensile", sums[1] > 0 ? sums[3] / sums[1] : 0.0);
       statistics.add("fraction_shear", sums[1] > 0 ? sums[4] / sums[1] : 0.0);
+      statistics.add("max_interpenetration", max_interpenetration(view));
       if (n_calls++ % every == 0)
         write_vtu(view, fractures);
       std::ostringstream line;
@@ -199,6 +200,23 @@ namespace fracas::postprocess
     }
 
   private:
+    /// The largest overlap of the faces of a fracture (D > 0), -opening [m].
+    static double
+    max_interpenetration(const View &view)
+    {
+      const auto *law = view.interfaces().law(core::InterfaceClass::breakable);
+      const auto &damage  = *law->field("damage");
+      const auto &opening = *law->field("opening");
+      const auto &points =
+        view.offline_data()
+          .points[static_cast<unsigned>(core::InterfaceClass::breakable)];
+      double overlap = 0;
+      for (std::size_t p = 0; p < damage.size(); ++p)
+        if (points.reported[p] && damage[p] > 0)
+          overlap = std::max(overlap, -opening[p]);
+      return Utilities::MPI::max(overlap, view.communicator());
+    }
+
     void
     write_vtu(const View &view, const std::vector<Fracture> &fractures)
     {
@@ -250,5 +268,6 @@ namespace fracas::postprocess
     "fractures.csv at the end (x0,y0,x1,y1,length,D,D_T,t_activation,slip,opening); "
     "statistics columns fractures_activated, fracture_length, fracture_length_broken "
     "(D >= 0.99), breakable_length [m], fraction_tensile (D_T >= 0.9) and fraction_shear "
-    "(D_T <= 0.1) by length.")
+    "(D_T <= 0.1) by length, max_interpenetration (the largest overlap -opening of the "
+    "faces of an activated interface) [m].")
 } // namespace fracas::postprocess

@@ -43,10 +43,12 @@ namespace fracas::postprocess
   Manager::parse_parameters(ParameterHandler &prm, const Constants &constants)
   {
     prm.enter_subsection("Output");
-    directory       = prm.get("Directory");
-    output_interval = evaluate_expression("Output/Interval", prm.get("Interval"), constants);
+    directory = prm.get("Directory");
+    output_interval =
+      evaluate_expression("Output/Interval", prm.get("Interval"), constants);
     require(output_interval >= 0,
-            "Output/Interval = " + format_number(output_interval) + " s: must be >= 0.");
+            "Output/Interval = " + format_number(output_interval) +
+              " s: must be >= 0.");
     prm.leave_subsection();
     require(!directory.empty(), "Output/Directory: must not be empty.");
 
@@ -55,7 +57,8 @@ namespace fracas::postprocess
     for (const std::string &name :
          Utilities::split_string_list(prm.get("List of postprocessors")))
       {
-        postprocessors.push_back(Registry::create(name, "Postprocessors/List of postprocessors"));
+        postprocessors.push_back(
+          Registry::create(name, "Postprocessors/List of postprocessors"));
         postprocessors.back()->set_constants(constants);
         prm.enter_subsection(name);
         postprocessors.back()->parse_parameters(prm);

@@ -22,6 +22,11 @@ namespace fracas::core
     double       s[2] = {0.5 - 0.5 / 1.7320508075688772,
                          0.5 + 0.5 / 1.7320508075688772};
     double       w[2] = {0.5, 0.5};
+    /// The rule applied to the product of two linear shape functions,
+    /// sum_q w_q phi_a phi_b for (a, a), (a, b), (b, b): the spring traction
+    /// k [u] integrated on a linear jump is k L (aa ja + ab jb) at end a and
+    /// k L (ab ja + bb jb) at end b.
+    double aa = 1.0 / 3, ab = 1.0 / 6, bb = 1.0 / 3;
 
     explicit EdgeQuadrature(
       const unsigned int   points_per_edge = 2,
@@ -37,6 +42,13 @@ namespace fracas::core
         {
           s[0] = 0.0;
           s[1] = 1.0;
+        }
+      aa = ab = bb = 0;
+      for (unsigned int q = 0; q < n; ++q)
+        {
+          aa += w[q] * (1 - s[q]) * (1 - s[q]);
+          ab += w[q] * (1 - s[q]) * s[q];
+          bb += w[q] * s[q] * s[q];
         }
     }
   };

@@ -27,14 +27,8 @@ namespace fracas::interfaces
       {
         const double ja = up[pa + d] - um[ma + d];
         const double jb = up[pb + d] - um[mb + d];
-        double       fa = 0, fb = 0;
-        for (unsigned int k = 0; k < q.n; ++k)
-          {
-            const double t =
-              q.w[k] * k_length * ((1 - q.s[k]) * ja + q.s[k] * jb);
-            fa += (1 - q.s[k]) * t;
-            fb += q.s[k] * t;
-          }
+        const double fa = k_length * (q.aa * ja + q.ab * jb);
+        const double fb = k_length * (q.ab * ja + q.bb * jb);
         fm[ma + d] += fa;
         fm[mb + d] += fb;
         fp[pa + d] -= fa;
