@@ -354,3 +354,47 @@ fracas_check(damage/mode-one-plate damage/mode-one-plate-run ${CHECK} damage-pla
 fracas_run(damage/mode-two-plate-run output-mode-two ${FRACAS} ${DAMAGE}/mode-two-plate.prm --output output-mode-two)
 fracas_check(damage/mode-two-plate damage/mode-two-plate-run ${CHECK} damage-plate --plate-mode two
   --fracture-energy 1e4 --sigma 20e6 --fs 0.6 --fd 0.2 --dc 1e-3 output-mode-two)
+
+# The 2 km, S = 1.0 case study at low resolution (h = 0.1 R_0, 35 R_0 / c_s,
+# damping 0.1 and vertex jitter 0.25 as in the case study; ~2 min on 2 ranks
+# each): with damage the fractures are on the extensional side (measured
+# share 1.00; bound 0.8), its twin with the cohesion raised to 1e12 Pa
+# activates none, and the damage run is slower over 10-20 R_0 on both sides
+# (measured 0.857 / 0.860 against 0.891 / 0.889 c_s).
+set(LOW_RESOLUTION ${DAMAGE}/low-resolution-2km.prm)
+fracas_run(damage/low-resolution-2km-run output-low-resolution-2km ${MPI2} ${FRACAS} ${LOW_RESOLUTION}
+  --output output-low-resolution-2km)
+fracas_run(damage/low-resolution-2km-twin-run output-low-resolution-2km-twin ${MPI2} ${FRACAS} ${LOW_RESOLUTION}
+  --set "Interfaces/cohesive/Tensile strength=1e12" --set "Interfaces/cohesive/Shear strength=1e12"
+  --output output-low-resolution-2km-twin)
+set_tests_properties(damage/low-resolution-2km-run damage/low-resolution-2km-twin-run PROPERTIES PROCESSORS 2)
+fracas_check(damage/low-resolution-2km "damage/low-resolution-2km-run;damage/low-resolution-2km-twin-run"
+  ${CHECK} damage-case --min-share 0.8 --over 10:20 --r0 1193.8 --cs 3333.33
+  output-low-resolution-2km output-low-resolution-2km-twin)
+# Mesh dependency (check.py mesh-dependency) is not a ctest yet: on this
+# case the damage reaches the edge of the breakable band, so the damage-zone
+# widths measure the band, not the physics (see the issue 9 note).
+
+# Hard cases stay finite (each ~10 s): the low-resolution case at h = 0.2 R_0
+# over 20 R_0 / c_s with S = 1.5 and 2.0 and a step nucleation patch (the
+# paper's failure case), stiff contact (1000 E / h), dt at 0.99 of the bound,
+# 1 point per edge, S = 0.7 (supershear) with damage; and a block where every
+# interface breaks (fragments in contact, interpenetration below 5 mm = 1e-4 h;
+# measured 0.7 mm). Each prints the largest particle speed and energy residual.
+set(HARD ${LOW_RESOLUTION} --set "Mesh/Rectangle/Fault element size=0.2" --set "Time/End time=20*R0/cs"
+  --set "Postprocessors/List of postprocessors=energy, fractures")
+function(hard_case name)
+  fracas_run(damage/hard-${name}-run output-hard-${name} ${FRACAS} ${ARGN} --output output-hard-${name})
+  fracas_check(damage/hard-${name} damage/hard-${name}-run ${CHECK} finite-run --max-speed 100 --rtol 1e-3
+    output-hard-${name})
+endfunction()
+hard_case(S1.5-step ${HARD} --set "Initial stress/depth/S ratio=1.5")
+hard_case(S2.0-step ${HARD} --set "Initial stress/depth/S ratio=2.0")
+hard_case(stiff-contact ${HARD} --set "Interfaces/cohesive/Elastic loading factor=1000")
+hard_case(cfl-0.99 ${HARD} --set "Time/CFL number=0.99")
+hard_case(one-point-per-edge ${HARD} --set "Interfaces/Points per edge=1")
+hard_case(S0.7-supershear ${HARD} --set "Initial stress/depth/S ratio=0.7"
+  --set "Interfaces/slip weakening/Nucleation/weak patch/Length=1.2*Lc")
+fracas_run(damage/hard-fragments-run output-hard-fragments ${FRACAS} ${DAMAGE}/fragments.prm --output output-hard-fragments)
+fracas_check(damage/hard-fragments damage/hard-fragments-run ${CHECK} finite-run --end-time 0.2 --max-speed 200
+  --rtol 1e-3 --max-interpenetration 5e-3 output-hard-fragments)

@@ -33,6 +33,8 @@ Subcommands (the command to test follows `--`):
                                            fractures mostly on the extensional
                                            side, none in the high-cohesion twin,
                                            the damage run slower over A-B R_0
+  mesh-dependency --rtol R --atol D DIR_A DIR_B
+                                           two meshes of one damage case agree
   damage-plate --plate-mode one|two --fracture-energy G [--sigma S --fs F --fd F --dc D] DIR
                                            every breakable interface broke (D >=
                                            0.99), the mode's cohesive work is G x
@@ -443,6 +445,30 @@ def damage_case(args):
               f"{label}: the damage run is slower over {args.over} R_0 ({speeds[0]:.3f} < {speeds[1]:.3f} c_s)")
 
 
+def mesh_dependency(args):
+    """The same damage case on two meshes: type fractions within 0.1, the
+    orientation histograms within an L1 distance, the extensional share and
+    the damage-zone widths within a relative tolerance."""
+    a, b = (statistics_rows(d)[-1] for d in args.dirs)
+    for column in ("fracture_fraction_tensile", "fracture_fraction_shear", "fracture_fraction_mixed"):
+        x, y = float(a[column]), float(b[column])
+        check(abs(x - y) <= 0.1, f"{column}: {x:.3f} and {y:.3f} within 0.1")
+    widths = sorted(k for k in a if k.startswith("damage_zone_width_"))
+    for column in ["fracture_extensional_share"] + widths:
+        x, y = float(a[column]), float(b[column])
+        check(x > 0 and abs(x - y) <= args.rtol * max(x, y),
+              f"{column}: {x:.4g} and {y:.4g} within {100 * args.rtol:g} %")
+    histograms = []
+    for d in args.dirs:
+        with open(os.path.join(d, "fracture_orientation.csv")) as f:
+            histograms.append([float(r["all_fractures"]) for r in csv.DictReader(f)])
+    distance = sum(abs(p - q) for p, q in zip(*histograms))
+    print(f"figure: orientation_histogram_l1_distance: {distance:.4f} -")
+    check(len(histograms[0]) == 18 and distance <= args.atol,
+          f"orientation histograms (18 bins, each summing to 1) within an L1 distance of {args.atol:g} "
+          f"({distance:.3f})")
+
+
 def live_progress(args, command):
     """The first progress line reaches a pipe while the run is alive (flushed)."""
     import select
@@ -607,6 +633,7 @@ def main():
         "damage-plate": lambda: damage_plate(args),
         "finite-run": lambda: finite_run(args),
         "damage-case": lambda: damage_case(args),
+        "mesh-dependency": lambda: mesh_dependency(args),
         "convergence": lambda: convergence(args, command),
         "energy-drift": lambda: energy_drift(args),
         "column-bound": lambda: column_bound(args),

@@ -49,6 +49,16 @@ namespace fracas::mesh
       "postprocessors (fault receivers, stations): metres, or R_0 of the depth "
       "model (Initial stress/Model = depth), as in the paper's figures.");
     prm.declare_entry(
+      "Vertex jitter",
+      "0",
+      Patterns::Double(0, 0.45),
+      "Move every vertex off the fault, S_0 and the boundary by up to this fraction "
+      "of its shortest edge, in a random (reproducible) direction, keeping angles "
+      "above 20 deg [-]. A frontal-Delaunay mesh of uniform size is nearly a regular "
+      "lattice whose straight lines of edges let off-fault fractures run along the "
+      "mesh; 0.3 breaks them. Applied to generated and read meshes alike (Save mesh "
+      "as writes the mesh before it).");
+    prm.declare_entry(
       "Save mesh as",
       "",
       Patterns::FileName(Patterns::FileName::output),
@@ -119,6 +129,7 @@ namespace fracas::mesh
     source    = prm.get("Source");
     file_name = prm.get("File name");
     save_as   = prm.get("Save mesh as");
+    jitter    = prm.get_double("Vertex jitter");
     unit      = prm.get("Length unit");
     prm.enter_subsection("Rectangle");
     RectangleGeometry &g = rectangle;
@@ -186,9 +197,10 @@ namespace fracas::mesh
   MeshData
   Discretization::make_mesh_data() const
   {
-    if (source == "file")
-      return read_msh_file(file_name);
-    return generate_rectangle(rectangle, save_as);
+    MeshData data = source == "file" ? read_msh_file(file_name) :
+                                       generate_rectangle(rectangle, save_as);
+    jitter_vertices(data, jitter, 1);
+    return data;
   }
 
   namespace

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <limits>
 #include <numeric>
+#include <random>
 #include <sstream>
 
 namespace fracas::mesh
@@ -185,5 +186,83 @@ namespace fracas::mesh
     out << "Mesh check: topology hash = " << std::hex << r.topology_hash
         << std::dec << "\n";
     return out.str();
+  }
+  namespace
+  {
+    /// The smallest angle of a triangle [deg], negative if it is inverted.
+    double
+    smallest_angle(const MeshData &mesh, const std::array<unsigned int, 3> &t)
+    {
+      const auto &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]],
+                 &c = mesh.vertices[t[2]];
+      const double twice_area =
+        (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+      if (twice_area <= 0)
+        return -1;
+      double smallest = 180;
+      for (unsigned int k = 0; k < 3; ++k)
+        {
+          const auto &p   = mesh.vertices[t[k]],
+                     &q   = mesh.vertices[t[(k + 1) % 3]],
+                     &r   = mesh.vertices[t[(k + 2) % 3]];
+          const double ux = q[0] - p[0], uy = q[1] - p[1], vx = r[0] - p[0],
+                       vy = r[1] - p[1];
+          smallest        = std::min(smallest,
+                              std::atan2(std::abs(ux * vy - uy * vx),
+                                         ux * vx + uy * vy) *
+                                180 / M_PI);
+        }
+      return smallest;
+    }
+  } // namespace
+
+  unsigned long
+  jitter_vertices(MeshData          &mesh,
+                  const double       fraction,
+                  const unsigned int seed,
+                  const double       min_angle_deg)
+  {
+    if (fraction <= 0)
+      return 0;
+    const std::size_t   n = mesh.vertices.size();
+    std::vector<bool>   fixed(n, false);
+    std::vector<double> shortest(n, std::numeric_limits<double>::max());
+    std::vector<std::vector<unsigned int>> around(n);
+    for (const auto &[edge, info] : mesh.tagged_edges)
+      fixed[edge.first] = fixed[edge.second] = true;
+    for (unsigned int t = 0; t < mesh.triangles.size(); ++t)
+      for (unsigned int k = 0; k < 3; ++k)
+        {
+          const unsigned int a = mesh.triangles[t][k],
+                             b = mesh.triangles[t][(k + 1) % 3];
+          const double length =
+            std::hypot(mesh.vertices[a][0] - mesh.vertices[b][0],
+                       mesh.vertices[a][1] - mesh.vertices[b][1]);
+          shortest[a] = std::min(shortest[a], length);
+          shortest[b] = std::min(shortest[b], length);
+          around[a].push_back(t);
+        }
+    std::mt19937                           random(seed);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    unsigned long                          moved = 0;
+    for (unsigned int v = 0; v < n; ++v)
+      {
+        const double radius =
+          fraction * shortest[v] * std::sqrt(uniform(random));
+        const double angle = 2 * M_PI * uniform(random);
+        if (fixed[v])
+          continue;
+        const auto old   = mesh.vertices[v];
+        mesh.vertices[v] = {{old[0] + radius * std::cos(angle),
+                             old[1] + radius * std::sin(angle)}};
+        bool ok          = true;
+        for (const unsigned int t : around[v])
+          ok = ok && smallest_angle(mesh, mesh.triangles[t]) >= min_angle_deg;
+        if (ok)
+          ++moved;
+        else
+          mesh.vertices[v] = old;
+      }
+    return moved;
   }
 } // namespace fracas::mesh

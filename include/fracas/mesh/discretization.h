@@ -111,7 +111,8 @@ namespace fracas::mesh
     std::string       source;
     std::string       file_name;
     std::string       save_as;
-    std::string       unit = "m";
+    std::string       unit   = "m";
+    double            jitter = 0;
     RectangleGeometry rectangle;
     MeshReport        mesh_report;
     unsigned long     partition_faces   = 0;

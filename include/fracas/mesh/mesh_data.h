@@ -83,6 +83,21 @@ namespace fracas::mesh
   /// The report as the lines the program prints.
   std::string
   format_report(const MeshReport &report, double expected_fault_length);
+  /**
+   * Moves every vertex that is not on a tagged edge (fault, S_0, boundary) by
+   * up to @p fraction of its shortest incident edge in a random direction
+   * (deterministic for a @p seed), keeping every triangle's smallest angle
+   * above @p min_angle_deg (a move that would not is undone). A frontal
+   * Delaunay mesh of uniform size is nearly a regular lattice, whose long
+   * straight lines of edges let fractures run along the mesh; the jitter
+   * breaks the lines without changing the topology. Returns the number of
+   * vertices moved.
+   */
+  unsigned long
+  jitter_vertices(MeshData    &mesh,
+                  double       fraction,
+                  unsigned int seed,
+                  double       min_angle_deg = 20);
 } // namespace fracas::mesh
 
 #endif
