@@ -5,6 +5,8 @@ add_custom_target(benchmarks
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kernel-throughput/run ${CMAKE_BINARY_DIR}
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/accuracy-of-coupling/run ${CMAKE_BINARY_DIR}
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/accuracy-vs-cost/run ${CMAKE_BINARY_DIR}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/supershear-transition/run ${CMAKE_BINARY_DIR}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/case-study-scenes/run ${CMAKE_BINARY_DIR}
   DEPENDS fracas
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   USES_TERMINAL)

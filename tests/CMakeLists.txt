@@ -360,7 +360,8 @@ fracas_check(damage/mode-two-plate damage/mode-two-plate-run ${CHECK} damage-pla
 # each): with damage the fractures are on the extensional side (measured
 # share 1.00; bound 0.8), its twin with the cohesion raised to 1e12 Pa
 # activates none, and the damage run is slower over 10-20 R_0 on both sides
-# (measured 0.857 / 0.860 against 0.891 / 0.889 c_s).
+# (measured with the penalty bulk coupling of the case study: 0.853 / 0.862
+# against 0.891 / 0.889 c_s).
 set(LOW_RESOLUTION ${DAMAGE}/low-resolution-2km.prm)
 fracas_run(damage/low-resolution-2km-run output-low-resolution-2km ${MPI2} ${FRACAS} ${LOW_RESOLUTION}
   --output output-low-resolution-2km)
