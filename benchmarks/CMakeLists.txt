@@ -7,6 +7,7 @@ add_custom_target(benchmarks
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/accuracy-vs-cost/run ${CMAKE_BINARY_DIR}
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/supershear-transition/run ${CMAKE_BINARY_DIR}
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/case-study-scenes/run ${CMAKE_BINARY_DIR}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damage-zone/run ${CMAKE_BINARY_DIR}
   DEPENDS fracas
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   USES_TERMINAL)
