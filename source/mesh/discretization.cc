@@ -118,6 +118,15 @@ namespace fracas::mesh
       "0",
       Patterns::Double(0),
       "Half-width in y of the energy-budget rectangle S_0 [m].");
+    prm.declare_entry(
+      "Algorithm",
+      "frontal-delaunay",
+      Patterns::Selection("frontal-delaunay|delaunay|meshadapt"),
+      "gmsh's 2-D algorithm. frontal-delaunay: near-equilateral triangles in "
+      "rows, so a uniform band's edges cluster along three lattice directions "
+      "(0, 60, 120 degrees); delaunay and meshadapt: patches of other "
+      "orientations (see the potential_planes column of "
+      "fracture_orientation.csv).");
     prm.leave_subsection();
     prm.leave_subsection();
   }
@@ -144,6 +153,7 @@ namespace fracas::mesh
     g.size_growth_rate   = prm.get_double("Size growth rate");
     g.s0_half_length     = prm.get_double("S0 half-length");
     g.s0_half_width      = prm.get_double("S0 half-width");
+    g.algorithm          = prm.get("Algorithm");
     prm.leave_subsection();
     prm.leave_subsection();
 

@@ -183,7 +183,10 @@ namespace fracas::mesh
       gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
       gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
       gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-      gmsh::option::setNumber("Mesh.Algorithm", 6); // frontal-Delaunay
+      gmsh::option::setNumber("Mesh.Algorithm",
+                              g.algorithm == "delaunay"  ? 5 :
+                              g.algorithm == "meshadapt" ? 1 :
+                                                           6);
       gmsh::option::setNumber("Mesh.RandomSeed", 1);
     }
   } // namespace

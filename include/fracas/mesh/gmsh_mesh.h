@@ -21,10 +21,11 @@ namespace fracas::mesh
     double h_far   = 0.5; ///< element size far from the fault
     double band_half_width  = 0;   ///< half-width of the band of size h_fault
     double size_growth_rate = 0.2; ///< d(size)/d(distance) outside the band [-]
+    std::string algorithm = "frontal-delaunay"; ///< or delaunay, meshadapt
   };
 
-  /// Meshes the geometry with gmsh's frontal-Delaunay algorithm (OpenCASCADE
-  /// kernel).
+  /// Meshes the geometry with gmsh (OpenCASCADE kernel) and the chosen 2-D
+  /// algorithm.
   MeshData
   generate_rectangle(const RectangleGeometry &geometry,
                      const std::string       &save_as = "");
