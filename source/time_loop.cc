@@ -99,6 +99,8 @@ namespace fracas
       discretization->clear_face_tags();
       sigma0 = initial_stress_model->stress();
       interfaces.initialize(offline, material, sigma0);
+      energy_volume = core::locate_energy_volume(offline, comm);
+      interfaces.set_energy_volume(energy_volume);
     }
     print_offline_summary();
     pcout << std::setprecision(6) << "Material: rho = " << material.density
@@ -147,7 +149,8 @@ namespace fracas
                                           sigma0,
                                           *op,
                                           *integrator,
-                                          interfaces);
+                                          interfaces,
+                                          energy_volume);
     // The energies are summed only if a postprocessor asks; then the state
     // at t = 0 (F_0 included) before the postprocessors first look at it.
     const bool accounting = postprocessors.needs_energy_accounting();

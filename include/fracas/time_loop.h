@@ -7,6 +7,7 @@
 
 #include <fracas/core/boundary_conditions.h>
 #include <fracas/core/elastic_operator.h>
+#include <fracas/core/energy_volume.h>
 #include <fracas/core/ghost_exchange.h>
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
@@ -64,6 +65,7 @@ namespace fracas
     dealii::ConditionalOStream                 pcout;
     std::unique_ptr<mesh::Discretization>      discretization;
     core::OfflineData                          offline;
+    core::EnergyVolume                         energy_volume;
     core::Material                             material;
     std::unique_ptr<initial_stress::Interface> initial_stress_model;
     double                                     length_scale = 1;

@@ -50,6 +50,7 @@ namespace fracas::core
                              double             *u,
                              double             *v,
                              double             *f,
+                             double             *dissipation,
                              double             *stress) const
   {
     const double *area       = data.cells.area.data();
@@ -91,10 +92,14 @@ namespace fracas::core
             s[1] += eta * rate[1];
             s[2] += 0.5 * eta * rate[2];
             if constexpr (account)
-              dissipated += 0.5 * dt * area[c] * eta *
-                            ((rate_old[0] + rate[0]) * rate[0] +
-                             (rate_old[1] + rate[1]) * rate[1] +
-                             0.5 * (rate_old[2] + rate[2]) * rate[2]);
+              {
+                const double d = 0.5 * dt * area[c] * eta *
+                                 ((rate_old[0] + rate[0]) * rate[0] +
+                                  (rate_old[1] + rate[1]) * rate[1] +
+                                  0.5 * (rate_old[2] + rate[2]) * rate[2]);
+                dissipation[c] += d;
+                dissipated += d;
+              }
           }
         const double a = area[c];
         for (unsigned int i = 0; i < 3; ++i)
@@ -114,22 +119,23 @@ namespace fracas::core
                                  double             *u,
                                  double             *v,
                                  double             *f,
-                                 const bool          account,
+                                 double             *dissipation,
                                  double             *stress) const
   {
     const auto run = [&](auto damped, auto accounted) {
       constexpr bool d = decltype(damped)::value,
                      a = decltype(accounted)::value;
-      return stress ? cell_loop<d, a, true>(
-                        begin, end, dt, inverse_mass, u, v, f, stress) :
-                      cell_loop<d, a, false>(
-                        begin, end, dt, inverse_mass, u, v, f, stress);
+      return stress ?
+               cell_loop<d, a, true>(
+                 begin, end, dt, inverse_mass, u, v, f, dissipation, stress) :
+               cell_loop<d, a, false>(
+                 begin, end, dt, inverse_mass, u, v, f, dissipation, stress);
     };
     using yes = std::true_type;
     using no  = std::false_type;
     if (!has_damping())
       return run(no(), no());
-    return account ? run(yes(), yes()) : run(yes(), no());
+    return dissipation ? run(yes(), yes()) : run(yes(), no());
   }
 
   void

@@ -213,7 +213,7 @@ namespace fracas::core
                      u.data(),
                      v.data(),
                      f.data(),
-                     false,
+                     nullptr,
                      stress.empty() ? nullptr : stress.data());
     add_coupling_forces(time);
     const std::vector<double> v0(v);
@@ -248,6 +248,7 @@ namespace fracas::core
   {
     const double time        = current_time;
     double      *cell_stress = stress.empty() ? nullptr : stress.data();
+    double      *dissipation = accounting ? cell_viscous.data() : nullptr;
     // The work of the non-conservative forces G over [t_n, t_n+1] follows
     // the leapfrog energy identity, dt/2 (G_n + G_n+1) . v_n+1/2.
     apply_dashpots(dt);
@@ -260,7 +261,7 @@ namespace fracas::core
                                          u.data(),
                                          v.data(),
                                          f.data(),
-                                         accounting,
+                                         dissipation,
                                          cell_stress);
     exchange.start(u.data());
     dissipated += op.advance_cells(n_send,
@@ -270,7 +271,7 @@ namespace fracas::core
                                    u.data(),
                                    v.data(),
                                    f.data(),
-                                   accounting,
+                                   dissipation,
                                    cell_stress);
     exchange.finish();
     add_coupling_forces(time + dt);

@@ -74,6 +74,18 @@ namespace fracas::interfaces
           *setup.data, setup.batch, mass, row_sums, derived().kernel(nullptr));
       }
 
+      /// The springs' energy, each interface once over the ranks.
+      double
+      stored_energy(const double *u) const override
+      {
+        const std::uint8_t *owned  = setup.data->interfaces.owned.data();
+        double              energy = 0;
+        for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+          if (owned[i] & 1)
+            energy += interface_stored_energy(i, u);
+        return energy;
+      }
+
       std::size_t
       streamed_bytes() const override
       {
@@ -149,18 +161,15 @@ namespace fracas::interfaces
     }
 
     double
-    stored_energy(const double *u) const override
+    interface_stored_energy(const std::uint32_t i,
+                            const double       *u) const override
     {
-      const core::Interfaces &in     = setup.data->interfaces;
-      double                  energy = 0;
-      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
-        if (in.owned[i] & 1)
-          energy += spring_energy(quadrature,
-                                  k_length[i - setup.batch.begin],
-                                  &in.nodes[4 * std::size_t(i)],
-                                  u + 6 * std::size_t(in.cell_minus[i]),
-                                  u + 6 * std::size_t(in.cell_plus[i]));
-      return energy;
+      const core::Interfaces &in = setup.data->interfaces;
+      return spring_energy(quadrature,
+                           k_length[i - setup.batch.begin],
+                           &in.nodes[4 * std::size_t(i)],
+                           u + 6 * std::size_t(in.cell_minus[i]),
+                           u + 6 * std::size_t(in.cell_plus[i]));
     }
 
   private:
@@ -332,28 +341,24 @@ namespace fracas::interfaces
     }
 
     double
-    stored_energy(const double *u) const override
+    interface_stored_energy(const std::uint32_t i,
+                            const double       *u) const override
     {
-      const core::Interfaces &in     = setup.data->interfaces;
-      double                  energy = 0;
-      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
-        if (in.owned[i] & 1)
-          {
-            const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
-            const double       *um    = u + 6 * std::size_t(in.cell_minus[i]);
-            const double       *up    = u + 6 * std::size_t(in.cell_plus[i]);
-            double              t[2];
-            average_traction(i, um, up, t);
-            const double half_length = 0.5 * in.length[i];
-            for (unsigned int d = 0; d < 2; ++d)
-              {
-                const double ja = up[2 * nodes[2] + d] - um[2 * nodes[0] + d];
-                const double jb = up[2 * nodes[3] + d] - um[2 * nodes[1] + d];
-                energy += half_length * t[d] * (ja + jb);
-              }
-            energy += spring_energy(
-              quadrature, k_length[i - setup.batch.begin], nodes, um, up);
-          }
+      const core::Interfaces &in    = setup.data->interfaces;
+      const std::uint8_t     *nodes = &in.nodes[4 * std::size_t(i)];
+      const double           *um    = u + 6 * std::size_t(in.cell_minus[i]);
+      const double           *up    = u + 6 * std::size_t(in.cell_plus[i]);
+      double                  t[2];
+      average_traction(i, um, up, t);
+      const double half_length = 0.5 * in.length[i];
+      double       energy      = spring_energy(
+        quadrature, k_length[i - setup.batch.begin], nodes, um, up);
+      for (unsigned int d = 0; d < 2; ++d)
+        {
+          const double ja = up[2 * nodes[2] + d] - um[2 * nodes[0] + d];
+          const double jb = up[2 * nodes[3] + d] - um[2 * nodes[1] + d];
+          energy += half_length * t[d] * (ja + jb);
+        }
       return energy;
     }
 

@@ -187,9 +187,29 @@ namespace fracas::interfaces
   void
   InterfaceSystem::set_accounting(const bool on)
   {
+    accounting = on;
     for (auto &l : laws)
       if (l)
         l->set_accounting(on);
+  }
+
+  void
+  InterfaceSystem::set_energy_volume(const core::EnergyVolume &volume)
+  {
+    surface = std::make_unique<SurfaceWork>();
+    if (!volume.whole_domain)
+      surface->initialize(*data, volume, [this](std::uint32_t i) {
+        return law_of_interface(i);
+      });
+  }
+
+  const InterfaceLaw *
+  InterfaceSystem::law_of_interface(const std::uint32_t i) const
+  {
+    unsigned int k = 0;
+    while (i >= data->interfaces.begin[k + 1])
+      ++k;
+    return laws[k].get();
   }
 
   bool
@@ -218,6 +238,8 @@ namespace fracas::interfaces
     for (unsigned int k = core::n_interface_classes; k-- > 0;)
       if (laws[k])
         laws[k]->add_forces(input, force);
+    if (accounting && surface->active())
+      surface->accumulate(input.u);
   }
 
   void
@@ -306,5 +328,95 @@ namespace fracas::interfaces
         << name(laws[0], fault_name) << "), " << totals[1] << " breakable ("
         << name(laws[1], breakable_name) << "), " << totals[2] << " glue ("
         << glue_name << ")\n";
+  }
+
+  // --- SurfaceWork (the energy budget's work through S_0) ---------------
+
+  void
+  SurfaceWork::initialize(const core::OfflineData  &offline,
+                          const core::EnergyVolume &volume,
+                          const LawOf              &law_of)
+  {
+    data = &offline;
+    entries.clear();
+    const core::Interfaces &in = offline.interfaces;
+    for (std::size_t k = 0; k < in.energy_surface.size(); ++k)
+      {
+        const std::uint32_t i    = in.energy_surface[k];
+        const bool          plus = volume.plus_inside[k];
+        const std::uint32_t cell = plus ? in.cell_plus[i] : in.cell_minus[i];
+        if (cell >= offline.cells.n_owned)
+          continue;
+        Entry e;
+        e.interface               = i;
+        e.law                     = law_of(i);
+        e.sign                    = plus ? -1 : 1;
+        const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
+        e.dof_a    = 6 * std::size_t(cell) + 2 * nodes[plus ? 2 : 0];
+        e.dof_b    = 6 * std::size_t(cell) + 2 * nodes[plus ? 3 : 1];
+        e.n_points = e.law->traction_points(i, e.s, e.weight);
+        entries.push_back(e);
+      }
+    previous.assign(4 * 2 * entries.size(), 0.0);
+    work    = 0;
+    started = false;
+  }
+
+  void
+  SurfaceWork::inside_point(const Entry       &e,
+                            const unsigned int q,
+                            const double      *u,
+                            double             out[2]) const
+  {
+    const double s = e.s[q];
+    out[0]         = (1 - s) * u[e.dof_a] + s * u[e.dof_b];
+    out[1]         = (1 - s) * u[e.dof_a + 1] + s * u[e.dof_b + 1];
+  }
+
+  void
+  SurfaceWork::accumulate(const double *u)
+  {
+    for (std::size_t k = 0; k < entries.size(); ++k)
+      {
+        const Entry &e = entries[k];
+        for (unsigned int q = 0; q < e.n_points; ++q)
+          {
+            double t[2], x[2];
+            e.law->traction_change(e.interface, q, u, t);
+            inside_point(e, q, u, x);
+            // On the inside cell: the plus side's traction on minus, or its
+            // opposite.
+            t[0] *= e.sign;
+            t[1] *= e.sign;
+            double *p = &previous[4 * (2 * k + q)];
+            if (started)
+              work +=
+                0.5 * e.weight[q] *
+                ((p[0] + t[0]) * (x[0] - p[2]) + (p[1] + t[1]) * (x[1] - p[3]));
+            p[0] = t[0], p[1] = t[1], p[2] = x[0], p[3] = x[1];
+          }
+      }
+    started = true;
+  }
+
+  double
+  SurfaceWork::initial_traction_work(const double                *u,
+                                     const std::array<double, 3> &sigma0) const
+  {
+    double sum = 0;
+    for (const Entry &e : entries)
+      {
+        const double nx = e.sign * data->interfaces.normal[2 * e.interface],
+                     ny = e.sign * data->interfaces.normal[2 * e.interface + 1];
+        const double tx = sigma0[0] * nx + sigma0[2] * ny,
+                     ty = sigma0[2] * nx + sigma0[1] * ny;
+        for (unsigned int q = 0; q < e.n_points; ++q)
+          {
+            double x[2];
+            inside_point(e, q, u, x);
+            sum += e.weight[q] * (tx * x[0] + ty * x[1]);
+          }
+      }
+    return sum;
   }
 } // namespace fracas::interfaces

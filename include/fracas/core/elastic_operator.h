@@ -28,9 +28,10 @@ namespace fracas::core
      * The fused leapfrog pass over the cells [begin, end): for each cell,
      * v += dt M^-1 f; u += dt v; then f = the cell force at the new u and,
      * for the damping, the new v (the mid-step velocity). One read and one
-     * write of u, v, f per cell and step. Returns the energy the damping
-     * dissipated over the step, dt A eta eps_dot : eps_dot, if @p account
-     * is set (else 0). With dt = 0 it only computes the forces. If @p stress
+     * write of u, v, f per cell and step. If @p dissipation is given (energy
+     * accounting), adds to it per cell the energy the damping dissipated over
+     * the step, dt A eta eps_dot : eps_dot, and returns their sum (else 0).
+     * With dt = 0 it only computes the forces. If @p stress
      * is given, each cell's elastic stress at the new u is stored there (3 per
      * cell), for the interface laws that need it.
      */
@@ -42,7 +43,7 @@ namespace fracas::core
                   double       *u,
                   double       *v,
                   double       *f,
-                  bool          account,
+                  double       *dissipation,
                   double       *stress = nullptr) const;
 
     /// The elastic stress of cells [begin, end) (ghosts, after their
@@ -97,6 +98,7 @@ namespace fracas::core
               double       *u,
               double       *v,
               double       *f,
+              double       *dissipation,
               double       *stress) const;
 
     const OfflineData &data;

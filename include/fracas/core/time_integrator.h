@@ -109,6 +109,15 @@ namespace fracas::core
     set_accounting(bool on)
     {
       accounting = on;
+      cell_viscous.assign(on ? data.cells.n_owned : 0, 0.0);
+    }
+
+    /// The energy the damping dissipated in each owned cell so far (with
+    /// accounting) [J/m].
+    const std::vector<double> &
+    viscous_dissipation_per_cell() const
+    {
+      return cell_viscous;
     }
 
     /// The displacement u_n (6 per cell; set the initial one before
@@ -176,6 +185,18 @@ namespace fracas::core
       return stress;
     }
 
+    const BoundaryConditions &
+    boundary_conditions() const
+    {
+      return boundary;
+    }
+
+    const PointSource &
+    point_source() const
+    {
+      return source;
+    }
+
     /// Energy stored in the interfaces (each once over the ranks) and the
     /// boundary springs [J/m].
     double
@@ -214,6 +235,7 @@ namespace fracas::core
     double                    half_step  = 0;
     bool                      accounting = false;
     EnergyAccount             account;
+    std::vector<double>       cell_viscous; ///< per owned cell (accounting)
     std::vector<double>       dashpot_v_now,
       dashpot_v_next; ///< v_n, v_n+1 at the dashpot nodes (accounting)
     mutable std::vector<double> v_now;

@@ -179,6 +179,36 @@ namespace fracas::interfaces
                     const double *u,
                     double        t[2]) const = 0;
 
+    /**
+     * The points of interface i at which traction_change() is defined: their
+     * number, positions s from end a and the length each stands for [m]
+     * (the class's edge quadrature; not for vertex points).
+     */
+    virtual unsigned int
+    traction_points(const std::uint32_t i, double s[2], double weight[2]) const
+    {
+      const double length = setup.data->interfaces.length[i];
+      for (unsigned int q = 0; q < setup.quadrature.n; ++q)
+        {
+          s[q]      = setup.quadrature.s[q];
+          weight[q] = setup.quadrature.w[q] * length;
+        }
+      return setup.quadrature.n;
+    }
+
+    /**
+     * The energy stored in interface i at u [J/m]: the glue's springs (and
+     * SIPG's consistency term); 0 for the point laws, whose springs are in
+     * their work on the jump.
+     */
+    virtual double
+    interface_stored_energy(const std::uint32_t i, const double *u) const
+    {
+      (void)i;
+      (void)u;
+      return 0;
+    }
+
     /// The total traction sigma0 . n + change at point q of interface i [Pa].
     void
     total_traction(const std::uint32_t i,

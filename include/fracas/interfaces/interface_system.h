@@ -10,6 +10,7 @@
 #include <fracas/core/edge_quadrature.h>
 #include <fracas/core/offline_data.h>
 #include <fracas/interfaces/interface_law.h>
+#include <fracas/interfaces/surface_work.h>
 
 #include <array>
 #include <memory>
@@ -53,6 +54,21 @@ namespace fracas::interfaces
     /// Sum the energy terms (else they cost nothing).
     void
     set_accounting(bool on);
+
+    /// The budget's volume V_0: with accounting and an S_0, the work through
+    /// S_0 is summed every step (surface_work()).
+    void
+    set_energy_volume(const core::EnergyVolume &volume);
+
+    const SurfaceWork &
+    surface_work() const
+    {
+      return *surface;
+    }
+
+    /// The law of interface i (by its class).
+    const InterfaceLaw *
+    law_of_interface(std::uint32_t i) const;
 
     /// True if the fault's cells must all be on one rank (split nodes).
     bool
@@ -103,6 +119,9 @@ namespace fracas::interfaces
     std::unique_ptr<dealii::FunctionParser<2>>                           region;
     std::array<std::unique_ptr<InterfaceLaw>, core::n_interface_classes> laws;
     const core::OfflineData *data = nullptr;
+    bool                     accounting = false;
+    /// Mutable state of the accounting, as the laws' (held by pointer).
+    std::unique_ptr<SurfaceWork> surface = std::make_unique<SurfaceWork>();
   };
 } // namespace fracas::interfaces
 

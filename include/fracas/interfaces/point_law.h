@@ -298,6 +298,8 @@ namespace fracas::interfaces
       fields.clear();
       add_field("normal_traction", &frame.normal);
       add_field("shear_traction", &frame.shear);
+      add_field("initial_normal_traction", &frame.sigma_n0);
+      add_field("initial_shear_traction", &frame.tau0);
       derived().initialize_points();
       // Before the first step the tractions are the initial ones (the
       // nucleation may have changed tau0).

@@ -32,7 +32,8 @@ namespace fracas::postprocess
          const std::array<double, 3>       &initial_stress,
          const core::ElasticOperator       &op,
          const core::TimeIntegrator        &integrator,
-         const interfaces::InterfaceSystem &interfaces)
+         const interfaces::InterfaceSystem &interfaces,
+         const core::EnergyVolume          &energy_volume)
       : comm(communicator)
       , directory(output_directory)
       , unit(length_unit)
@@ -42,6 +43,7 @@ namespace fracas::postprocess
       , op(op)
       , ti(integrator)
       , system(interfaces)
+      , volume(energy_volume)
     {}
 
     double
@@ -107,6 +109,12 @@ namespace fracas::postprocess
     {
       return system;
     }
+    /// V_0 of the energy budget (inside S_0, or the whole domain).
+    const core::EnergyVolume &
+    energy_volume() const
+    {
+      return volume;
+    }
 
   private:
     MPI_Comm                           comm;
@@ -118,6 +126,7 @@ namespace fracas::postprocess
     const core::ElasticOperator       &op;
     const core::TimeIntegrator        &ti;
     const interfaces::InterfaceSystem &system;
+    const core::EnergyVolume          &volume;
   };
 } // namespace fracas::postprocess
 

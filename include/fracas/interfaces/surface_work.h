@@ -1,0 +1,87 @@
+#ifndef fracas_interfaces_surface_work_h
+#define fracas_interfaces_surface_work_h
+
+#include <fracas/core/energy_volume.h>
+#include <fracas/core/offline_data.h>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace fracas::interfaces
+{
+  class InterfaceLaw;
+
+  /**
+   * The work done on the cells inside V_0 through S_0 (the energy budget's
+   * surface, made of mesh edges) by the interface tractions: at the points
+   * of every S_0 edge (the owning law's traction points), T the change of
+   * traction on the inside cell and u that cell's displacement there, summed
+   * step by step with the leapfrog identity as the point laws sum theirs,
+   *   W += sum_q w_q 1/2 (T_n + T_n+1) . (u_n+1 - u_n),
+   * and the initial traction's work in closed form, sum_q w_q sigma0 n_out .
+   * u (sigma0 is constant). Each S_0 edge is counted by the rank that owns
+   * its inside cell. Runs only with energy accounting and an S_0.
+   */
+  class SurfaceWork
+  {
+  public:
+    using LawOf = std::function<const InterfaceLaw *(std::uint32_t)>;
+
+    void
+    initialize(const core::OfflineData  &data,
+               const core::EnergyVolume &volume,
+               const LawOf              &law_of);
+
+    bool
+    active() const
+    {
+      return !entries.empty();
+    }
+
+    /// One step: reads the tractions at u (after the laws' forces).
+    void
+    accumulate(const double *u);
+
+    /// The work of the change of traction on V_0 so far (this rank) [J/m].
+    double
+    change_work() const
+    {
+      return work;
+    }
+
+    /// The work of sigma0 . n_out on V_0 up to displacement u (this rank)
+    /// [J/m].
+    double
+    initial_traction_work(const double                *u,
+                          const std::array<double, 3> &sigma0) const;
+
+  private:
+    /// Where point j of entry e sits: the inside cell's two nodes and the
+    /// weights of the edge's shape functions there.
+    struct Entry
+    {
+      std::uint32_t       interface = 0;
+      const InterfaceLaw *law       = nullptr;
+      std::size_t         dof_a = 0, dof_b = 0; ///< x dof of the inside nodes
+      double              sign     = 1; ///< +1: inside is minus, -1: plus
+      unsigned int        n_points = 0;
+      double              s[2] = {0, 0}, weight[2] = {0, 0}; ///< weight [m]
+    };
+
+    void
+    inside_point(const Entry  &e,
+                 unsigned int  q,
+                 const double *u,
+                 double        out[2]) const;
+
+    const core::OfflineData *data = nullptr;
+    std::vector<Entry>       entries;
+    std::vector<double>      previous; ///< 4 per point: T (x, y), u (x, y)
+    double                   work    = 0;
+    bool                     started = false;
+  };
+} // namespace fracas::interfaces
+
+#endif

@@ -1,0 +1,415 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <fracas/base/input_error.h>
+#include <fracas/base/parameters.h>
+#include <fracas/core/constant_strain.h>
+#include <fracas/postprocess/interface.h>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace fracas::postprocess
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /// The terms of the budget, in the order of energy.csv [J/m].
+    enum Term : unsigned int
+    {
+      dW,
+      EK,
+      ER,
+      ES0,
+      EG_on,
+      EG_off,
+      EH_on,
+      EH_off,
+      E_viscous,
+      E_springs,
+      E_absorbed,
+      E_source,
+      E_nucleation,
+      rupture_length, ///< [m]
+      n_terms
+    };
+
+    constexpr const char *term_names[n_terms] = {"dW",
+                                                 "EK",
+                                                 "ER",
+                                                 "ES0",
+                                                 "EG_on",
+                                                 "EG_off",
+                                                 "EH_on",
+                                                 "EH_off",
+                                                 "E_viscous",
+                                                 "E_springs",
+                                                 "E_absorbed",
+                                                 "E_source",
+                                                 "E_nucleation",
+                                                 "L"};
+
+    using Terms = std::array<double, n_terms>;
+
+    /// A per-point field of a law, which must exist (accounting is on).
+    const std::vector<double> &
+    field_of(const interfaces::InterfaceLaw &law, const std::string &name)
+    {
+      const auto *f = law.field(name);
+      if (f == nullptr)
+        throw std::logic_error("energy budget: the interface law has no "
+                               "per-point field '" +
+                               name + "'");
+      return *f;
+    }
+  } // namespace
+
+  /**
+   * The paper's energy budget (Okubo et al. 2019, eqs. 19-27; MODEL.md 6)
+   * inside the volume V_0 bounded by the mesh edges S_0 (or the whole domain
+   * if the mesh has none), every term measured where it happens:
+   *   E_R + E_K + E_G^on + E_G^off + E_H + [viscous + springs + absorbed]
+   *     = -(Delta W + E_S0^0) + [source work].
+   * Delta W = sum over V_0's cells of A (sigma0 : eps + 1/2 eps : C : eps);
+   * E_K the kinetic energy (change since t = 0); E_R = -int int_S0 (T - T0)
+   * . v from the interface tractions on the S_0 edges (the inside cell's
+   * velocity, summed every step with the leapfrog identity), E_S0^0 = -int
+   * int_S0 T0 . v in closed form (sigma0 n . u); E_G and E_H from the
+   * interface laws' per-point works at the points inside V_0 (a vertex
+   * point on S_0 counts half): on the fault (friction work - heat, heat),
+   * off it (mode I + mode II cohesion + friction work - heat, heat); the
+   * numerical terms: the damping's dissipation per cell, the energy in the
+   * springs (glue springs and SIPG's consistency term with sigma0 . n [u],
+   * the point laws' elastic loading and contact: their work on the jump
+   * minus the dissipated part) and, for the whole domain, the boundary
+   * dashpots' absorbed energy (then E_S0^0 is the outer boundary's).
+   */
+  class EnergyBudget : public Interface
+  {
+  public:
+    static void
+    declare_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry(
+        "Critical slip distance",
+        "0",
+        Patterns::Anything(),
+        "D_c of the main fault for D_c^eff = D_c + (2 E_G^off / L) / (tau_p - "
+        "tau_r) [m], an expression (e.g. Dc); 0: no D_c^eff.");
+      prm.declare_entry(
+        "Friction drop",
+        "0",
+        Patterns::Anything(),
+        "f_s - f_d of the main fault [-], an expression (e.g. fs - fd): tau_p - "
+        "tau_r = (f_s - f_d) (-sigma_yy0) for D_c^eff.");
+    }
+
+    void
+    parse_parameters(ParameterHandler &prm) override
+    {
+      critical_slip = evaluate_expression(
+        "Postprocessors/energy budget/Critical slip distance",
+        prm.get("Critical slip distance"),
+        constants);
+      friction_drop =
+        evaluate_expression("Postprocessors/energy budget/Friction drop",
+                            prm.get("Friction drop"),
+                            constants);
+    }
+
+    bool
+    needs_energy_accounting() const override
+    {
+      return true;
+    }
+
+    void
+    initialize(const View &view) override
+    {
+      initial = measure(view);
+      if (Utilities::MPI::this_mpi_process(view.communicator()) != 0)
+        return;
+      std::ofstream out(view.output_directory() + "/energy.csv");
+      out << "t";
+      for (const char *name : term_names)
+        out << ',' << name;
+      out << ",residual,rel_residual,eta_r,Dc_eff\n";
+    }
+
+    std::string
+    execute(const View &view, Statistics &statistics) override
+    {
+      const Terms  now      = measure(view);
+      Terms        t        = now;
+      const double kinetic0 = initial[EK];
+      for (const Term k : {dW, EK, ES0, E_springs})
+        t[k] = now[k] - initial[k];
+      const double left = t[ER] + t[EK] + t[EG_on] + t[EG_off] + t[EH_on] +
+                          t[EH_off] + t[E_viscous] + t[E_springs] +
+                          t[E_absorbed];
+      const double right    = -(t[dW] + t[ES0]) + t[E_source] + t[E_nucleation];
+      const double residual = left - right;
+      const double input    = std::max(
+        {std::abs(t[dW] + t[ES0]),
+            std::abs(t[E_source]),
+            kinetic0 + std::abs(initial[dW]) + std::abs(initial[E_springs]),
+            1e-300});
+      const double radiated = t[ER] + t[EK];
+      const double eta      = radiated + t[EG_on] + t[EG_off] > 0 ?
+                                radiated / (radiated + t[EG_on] + t[EG_off]) :
+                                std::numeric_limits<double>::quiet_NaN();
+      const double strength_drop =
+        friction_drop * std::max(0.0, -view.initial_stress()[1]);
+      const double dc_eff =
+        critical_slip > 0 && strength_drop > 0 && t[rupture_length] > 0 ?
+          critical_slip + 2 * t[EG_off] / t[rupture_length] / strength_drop :
+          std::numeric_limits<double>::quiet_NaN();
+
+      for (unsigned int k = 0; k < n_terms; ++k)
+        statistics.add(std::string("budget_") + term_names[k], t[k]);
+      statistics.add("budget_residual", residual);
+      statistics.add("budget_rel_residual", residual / input);
+      statistics.add("budget_eta_r", eta);
+      statistics.add("budget_Dc_eff", dc_eff);
+      write_row(view, t, residual, residual / input, eta, dc_eff);
+
+      std::ostringstream line;
+      line << std::setprecision(3) << "budget: residual " << residual / input
+           << ", E_G^off / E_G^on "
+           << (t[EG_on] > 0 ? t[EG_off] / t[EG_on] : 0.0);
+      return line.str();
+    }
+
+  private:
+    void
+    write_row(const View  &view,
+              const Terms &t,
+              const double residual,
+              const double relative,
+              const double eta,
+              const double dc_eff) const
+    {
+      if (Utilities::MPI::this_mpi_process(view.communicator()) != 0)
+        return;
+      std::ofstream out(view.output_directory() + "/energy.csv", std::ios::app);
+      out << std::setprecision(16) << view.time();
+      for (const double value : t)
+        out << ',' << value;
+      out << ',' << residual << ',' << relative << ',' << eta << ',' << dc_eff
+          << '\n';
+    }
+
+    /// Every term at the current step, summed over the ranks (not yet
+    /// relative to t = 0).
+    Terms
+    measure(const View &view) const
+    {
+      Terms t{};
+      t.fill(0.0);
+      add_cell_terms(view, t);
+      add_boundary_terms(view, t);
+      add_glue_springs(view, t);
+      add_point_terms(view, t);
+      Terms sum;
+      Utilities::MPI::sum(ArrayView<const double>(t.data(), n_terms),
+                          view.communicator(),
+                          ArrayView<double>(sum.data(), n_terms));
+      return sum;
+    }
+
+    static double
+    kinetic_in_volume(const View &view, const std::vector<double> &v)
+    {
+      const auto &cells  = view.offline_data().cells;
+      const auto &inside = view.energy_volume().cell_inside;
+      const auto &mass   = view.integrator().nodal_mass();
+      double      energy = 0;
+      for (std::uint32_t c = 0; c < cells.n_owned; ++c)
+        if (inside[c])
+          {
+            double sum = 0;
+            for (unsigned int k = 0; k < 6; ++k)
+              sum += v[6 * std::size_t(c) + k] * v[6 * std::size_t(c) + k];
+            energy += 0.5 * mass[c] * sum;
+          }
+      return energy;
+    }
+
+    /// Delta W, E_K, the damping's dissipation and the source's work.
+    static void
+    add_cell_terms(const View &view, Terms &t)
+    {
+      const auto &cells  = view.offline_data().cells;
+      const auto &inside = view.energy_volume().cell_inside;
+      const auto &ti     = view.integrator();
+      const auto &u      = ti.displacement();
+      const auto &s0     = view.initial_stress();
+      const auto &visc   = ti.viscous_dissipation_per_cell();
+      for (std::uint32_t c = 0; c < cells.n_owned; ++c)
+        if (inside[c])
+          {
+            const double *gx = &cells.gradient[6 * std::size_t(c)];
+            const double *uc = &u[6 * std::size_t(c)];
+            double        e[3], s[3];
+            core::triangle_strain(gx, gx + 3, uc, e);
+            view.elastic_operator().cell_stress(uc, c, s);
+            t[dW] +=
+              cells.area[c] * (s0[0] * e[0] + s0[1] * e[1] + s0[2] * e[2] +
+                               0.5 * (s[0] * e[0] + s[1] * e[1] + s[2] * e[2]));
+            if (!visc.empty())
+              t[E_viscous] += visc[c];
+          }
+      t[EK]              = kinetic_in_volume(view, ti.velocity());
+      const auto &source = ti.point_source();
+      if (source.active && inside[source.cell])
+        t[E_source] = ti.energy_account().source_work;
+    }
+
+    /// The work through S_0 (E_R, E_S0^0), or for the whole domain the outer
+    /// boundary's: sigma0 . n there, the dashpots, the penalty springs.
+    static void
+    add_boundary_terms(const View &view, Terms &t)
+    {
+      const auto &ti = view.integrator();
+      const auto &u  = ti.displacement();
+      const auto &s0 = view.initial_stress();
+      if (!view.energy_volume().whole_domain)
+        {
+          const auto &surface = view.interfaces().surface_work();
+          t[ER]               = -surface.change_work();
+          t[ES0]              = -surface.initial_traction_work(u.data(), s0);
+          return;
+        }
+      const auto &b = view.offline_data().boundary;
+      for (std::size_t k = 0; k < b.n(); ++k)
+        {
+          const double nx = b.normal[2 * k], ny = b.normal[2 * k + 1];
+          const double tx       = s0[0] * nx + s0[2] * ny,
+                       ty       = s0[2] * nx + s0[1] * ny;
+          const double      *uc = &u[6 * std::size_t(b.cell[k])];
+          const unsigned int a = b.nodes[2 * k], e = b.nodes[2 * k + 1];
+          t[ES0] -= 0.5 * b.length[k] *
+                    (tx * (uc[2 * a] + uc[2 * e]) +
+                     ty * (uc[2 * a + 1] + uc[2 * e + 1]));
+        }
+      t[E_absorbed] = ti.energy_account().absorbed;
+      t[E_springs] += ti.boundary_conditions().penalty_energy(u.data());
+    }
+
+    /// The glue springs inside V_0: the law's stored energy and sigma0 . n
+    /// [u] (the initial traction's share of the spring work).
+    static void
+    add_glue_springs(const View &view, Terms &t)
+    {
+      const auto &in     = view.offline_data().interfaces;
+      const auto &inside = view.energy_volume().cell_inside;
+      const auto &u      = view.integrator().displacement();
+      const auto &s0     = view.initial_stress();
+      const auto *law    = view.interfaces().law(core::InterfaceClass::glue);
+      const auto  k      = static_cast<unsigned>(core::InterfaceClass::glue);
+      for (std::uint32_t i = in.begin[k]; i < in.begin[k + 1]; ++i)
+        if ((in.owned[i] & 1) && inside[in.cell_minus[i]] &&
+            inside[in.cell_plus[i]])
+          {
+            const double       *um    = &u[6 * std::size_t(in.cell_minus[i])];
+            const double       *up    = &u[6 * std::size_t(in.cell_plus[i])];
+            const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
+            const double nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
+            const double tx = s0[0] * nx + s0[2] * ny,
+                         ty = s0[2] * nx + s0[1] * ny;
+            double mean_jump[2];
+            for (unsigned int d = 0; d < 2; ++d)
+              mean_jump[d] =
+                0.5 * (up[2 * nodes[2] + d] - um[2 * nodes[0] + d] +
+                       up[2 * nodes[3] + d] - um[2 * nodes[1] + d]);
+            t[E_springs] +=
+              law->interface_stored_energy(i, u.data()) +
+              in.length[i] * (tx * mean_jump[0] + ty * mean_jump[1]);
+          }
+    }
+
+    /// The fault and breakable laws' per-point works inside V_0.
+    static void
+    add_point_terms(const View &view, Terms &t)
+    {
+      for (const auto c :
+           {core::InterfaceClass::fault, core::InterfaceClass::breakable})
+        {
+          const auto *law = view.interfaces().law(c);
+          if (law == nullptr)
+            continue;
+          const auto &points =
+            view.offline_data().points[static_cast<unsigned>(c)];
+          const bool  fault    = c == core::InterfaceClass::fault;
+          const auto &work     = field_of(*law, "dissipated");
+          const auto &friction = field_of(*law, "frictional_work");
+          const auto &heat     = field_of(*law, "heat");
+          const auto *mode_one =
+            fault ? nullptr : &field_of(*law, "mode_one_work");
+          const auto *mode_two =
+            fault ? nullptr : &field_of(*law, "mode_two_work");
+          const auto *ruptured = fault ? law->field("time_slip_rate") : nullptr;
+          const auto &tau0     = field_of(*law, "initial_shear_traction");
+          const auto *slip     = fault ? &field_of(*law, "slip") : nullptr;
+          const double on_surface = points.at_vertices ? 0.5 : 0.0;
+          for (std::size_t p = 0; p < points.n(); ++p)
+            {
+              if (!points.reported[p])
+                continue;
+              const double w =
+                points.weight[p] * view.energy_volume().share(points.x[p],
+                                                              points.y[p],
+                                                              on_surface);
+              if (w == 0)
+                continue;
+              const double cohesion =
+                fault ? 0.0 : (*mode_one)[p] + (*mode_two)[p];
+              const double fracture = cohesion + friction[p] - heat[p];
+              t[fault ? EG_on : EG_off] += w * fracture;
+              t[fault ? EH_on : EH_off] += w * heat[p];
+              t[E_springs] += w * (work[p] - cohesion - friction[p]);
+              if (ruptured && std::isfinite((*ruptured)[p]))
+                t[rupture_length] += w;
+              if (fault)
+                t[E_nucleation] +=
+                  w * (tau0[p] - uniform_shear(view, points, p)) * (*slip)[p];
+            }
+        }
+    }
+
+    /// sigma0 . n along t = (n_y, -n_x) at point p: the shear traction of
+    /// the uniform initial stress (the law's may differ by the nucleation).
+    static double
+    uniform_shear(const View                &view,
+                  const core::PointGeometry &points,
+                  const std::size_t          p)
+    {
+      const auto  &s  = view.initial_stress();
+      const double nx = points.nx[p], ny = points.ny[p];
+      return (s[0] * nx + s[2] * ny) * ny - (s[2] * nx + s[1] * ny) * nx;
+    }
+
+    double critical_slip = 0, friction_drop = 0;
+    Terms  initial{};
+  };
+
+  FRACAS_REGISTER_POSTPROCESSOR(
+    EnergyBudget,
+    "energy budget",
+    "The paper's energy budget inside V_0 (the rectangle S_0 the mesh embeds, "
+    "or the whole domain): energy.csv at every output step with t [s], dW "
+    "(Delta W), EK (kinetic, change since t = 0), ER (radiated through S_0), "
+    "ES0 (E_S0^0), EG_on, EG_off (fracture energies on and off the fault), "
+    "EH_on, EH_off (heat), E_viscous (damping), E_springs (glue, elastic "
+    "loading and contact springs), E_absorbed (boundary dashpots, whole "
+    "domain only), E_source (point source) [J/m], L (ruptured fault length in "
+    "V_0) [m], residual [J/m] = E_R + E_K + E_G + E_H + numerical terms + "
+    "Delta W + E_S0^0 - E_source, rel_residual (over |Delta W + E_S0^0| or "
+    "the input), eta_r = (E_R + E_K) / (E_R + E_K + E_G^on + E_G^off) and "
+    "Dc_eff [m]; the same as budget_* statistics columns.")
+} // namespace fracas::postprocess
