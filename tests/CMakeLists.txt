@@ -7,6 +7,7 @@ if(NOT Python3_EXECUTABLE)
 endif()
 
 set(CHECK ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check.py)
+set(BUDGET ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/energy_budget_check.py)
 set(FRACAS $<TARGET_FILE:fracas>)
 set(SMALL ${CMAKE_CURRENT_SOURCE_DIR}/small.prm)
 set(PRM_DIR ${CMAKE_CURRENT_SOURCE_DIR}/parameters)
@@ -286,7 +287,8 @@ tpv3_must_fail(on-missing-reference-station "missing file .*station_x09km.csv"
 # frictional work at every point that slid beyond D_c equals the
 # slip-weakening integral (measured worst 4.9e-5 over 149 points).
 set(TPV3_200 ${TPV3_PRM} --set "Mesh/Rectangle/Fault element size=200"
-  --set "Postprocessors/List of postprocessors=fault, energy")
+  --set "Postprocessors/List of postprocessors=fault, energy, energy budget"
+  --set "Mesh/Rectangle/S0 half-length=18000" --set "Mesh/Rectangle/S0 half-width=6000")
 fracas_run(fault/tpv3-200m-1-rank output-tpv3-200m-1 ${FRACAS} ${TPV3_200} --output output-tpv3-200m-1)
 fracas_run(fault/tpv3-200m-2-ranks output-tpv3-200m-2 ${MPI2} ${FRACAS} ${TPV3_200} --output output-tpv3-200m-2)
 set_tests_properties(fault/tpv3-200m-2-ranks PROPERTIES PROCESSORS 2)
@@ -372,6 +374,16 @@ set_tests_properties(damage/low-resolution-2km-run damage/low-resolution-2km-twi
 fracas_check(damage/low-resolution-2km "damage/low-resolution-2km-run;damage/low-resolution-2km-twin-run"
   ${CHECK} damage-case --min-share 0.8 --over 10:20 --r0 1193.8 --cs 3333.33
   output-low-resolution-2km output-low-resolution-2km-twin)
+# The energy budget of the same runs (V_0 = S_0, 56 x 10 R_0): it closes
+# (measured 3.2e-6 relative with damage, 4.1e-6 without; bound 1 %); the
+# damage run dissipates off the fault (E_G^off / E_G^on = 0.069), its pure-mode
+# broken fractures G x length (tensile +0.96 %, 32 fractures; shear +0.058 %,
+# 2549; bound 2 %), the mixed-mode ones at least G (1.00-1.38 G, 1.135 G in
+# all: the law's D = sqrt(D_I^2 + D_II^2)); the twin exactly nothing.
+fracas_check(damage/low-resolution-2km-energy-budget damage/low-resolution-2km-run ${BUDGET}
+  output-low-resolution-2km --max-rel-residual 0.01 --positive EG_off,EH_off --cohesive 1e4,1e4)
+fracas_check(damage/low-resolution-2km-twin-energy-budget damage/low-resolution-2km-twin-run ${BUDGET}
+  output-low-resolution-2km-twin --max-rel-residual 0.01 --zero EG_off,EH_off)
 # Mesh dependency (check.py mesh-dependency) is not a ctest yet: on this
 # case the damage reaches the edge of the breakable band, so the damage-zone
 # widths measure the band, not the physics (see the issue 9 note).
@@ -399,3 +411,59 @@ hard_case(S0.7-supershear ${HARD} --set "Initial stress/depth/S ratio=0.7"
 fracas_run(damage/hard-fragments-run output-hard-fragments ${FRACAS} ${DAMAGE}/fragments.prm --output output-hard-fragments)
 fracas_check(damage/hard-fragments damage/hard-fragments-run ${CHECK} finite-run --end-time 0.2 --max-speed 200
   --rtol 1e-3 --max-interpenetration 5e-3 output-hard-fragments)
+
+# --- the energy budget (postprocessor `energy budget`, energy.csv) --------------
+# energy_budget_check.py recomputes the balance from the terms (not from the
+# code's residual column) and checks each term against an exact value where
+# there is one.
+set(BOX ${CMAKE_CURRENT_SOURCE_DIR}/energy/pulse-box.prm)
+set(INNER_S0 --set "Mesh/Rectangle/S0 half-length=1000" --set "Mesh/Rectangle/S0 half-width=800")
+# A closed box (free sides, uniform sigma0, a velocity pulse), V_0 the whole
+# box: residual measured 2.2e-5 of the input (bound 1e-4). Then one effect at
+# a time, each adding its term (bound 1e-4 on each; measured): an S_0 inside
+# the box, E_R (2.9e-6); damping 0.1, E_viscous (5.8e-6); absorbing sides,
+# E_absorbed (4.7e-8); a Ricker point force inside S_0, E_source (4.4e-6).
+function(budget_effect name checks)
+  fracas_run(energy/${name}-run output-energy-${name} ${FRACAS} ${BOX} ${ARGN} --output output-energy-${name})
+  fracas_check(energy/${name} energy/${name}-run ${BUDGET} output-energy-${name} --max-rel-residual 1e-4
+    ${checks})
+endfunction()
+budget_effect(closed-box "--zero;ER,E_absorbed,E_viscous,E_source")
+budget_effect(inner-s0 "--positive;ER" ${INNER_S0})
+budget_effect(damping "--positive;ER,E_viscous" ${INNER_S0} --set "Damping/Viscous fraction=0.1")
+budget_effect(absorbing "--positive;E_absorbed" --set "Boundary conditions/Left=absorbing"
+  --set "Boundary conditions/Right=absorbing" --set "Boundary conditions/Top=absorbing"
+  --set "Boundary conditions/Bottom=absorbing")
+budget_effect(point-source "--positive;ER,E_source" ${INNER_S0} --set "Sources/Point force/Enable=true"
+  --set "Sources/Point force/x=-300" --set "Sources/Point force/y=200" --set "Sources/Point force/Fx=1e9"
+  --set "Sources/Point force/Fy=1e9" --set "Sources/Point force/Peak frequency=4" --set "Sources/Point force/Delay=0.3")
+# The check fails when a term is missing or has the wrong sign.
+fracas_check(energy/fails-without-viscous-term energy/damping-run ${CHECK} expect-failure
+  --pattern "relative residual at t = .* \\(bound" -- ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/perturb_output.py output-energy-damping perturbed-viscous
+  scale-column energy.csv:E_viscous 0 --next ${BUDGET} perturbed-viscous --max-rel-residual 1e-4)
+
+# TPV3 at 200 m (the runs above; S_0 = 36 x 12 km around the fault, which is
+# locked where S_0 crosses it): the balance closes (measured 2.5e-5 relative,
+# bound 1 %; with the nucleation patch's overstress as an input, E_nucleation
+# = (tau0_patch - sigma0 . n) x slip); E_G^on = 1/2 (tau_p - tau_r) D_c x the
+# length that slid beyond D_c (measured +0.067 %) and E_H^on = tau_r x the
+# integral of the final slip (-0.093 %), bounds 2 %, each fault vertex one
+# point for both faces (traction at split nodes), so each face pair counts
+# once; nothing off the fault. 1 and 2 ranks: the same budget to 1e-10.
+set(TPV3_ENERGY --fault-energy --strength-drop 18.24e6 --critical-slip 0.4 --residual-traction 63e6)
+fracas_check(fault/tpv3-200m-energy-budget fault/tpv3-200m-1-rank ${BUDGET} output-tpv3-200m-1
+  --max-rel-residual 0.01 --positive ER,EG_on,EH_on,E_nucleation --zero EG_off,EH_off,E_viscous ${TPV3_ENERGY})
+fracas_check(fault/tpv3-200m-energy-budget-1-and-2-ranks "fault/tpv3-200m-1-rank;fault/tpv3-200m-2-ranks"
+  ${BUDGET} output-tpv3-200m-2 --same-as output-tpv3-200m-1 --rtol-same 1e-10)
+# ... and fails on the bugs users of rupture codes report: half the fracture
+# energy, the heat's sign, a term counted twice on one of the runs.
+function(budget_must_fail name pattern run column factor)
+  fracas_check(energy/fails-on-${name} "${run}" ${CHECK} expect-failure --pattern ${pattern} --
+    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/perturb_output.py output-tpv3-200m-1 perturbed-${name}
+    scale-column energy.csv:${column} ${factor} --next ${BUDGET} perturbed-${name} ${ARGN})
+endfunction()
+budget_must_fail(half-fracture-energy "EG_on within 2 %" fault/tpv3-200m-1-rank EG_on 0.5 ${TPV3_ENERGY})
+budget_must_fail(heat-sign "relative residual at t = " fault/tpv3-200m-1-rank EH_on -1 --max-rel-residual 0.01)
+budget_must_fail(radiated-twice "every term the same within" "fault/tpv3-200m-1-rank;fault/tpv3-200m-2-ranks"
+  ER 2 --same-as output-tpv3-200m-2)

@@ -6,6 +6,7 @@ perturb_output.py SRC DST arrest X        rupture times NaN beyond |x| > X m on 
 perturb_output.py SRC DST scale-slip-rate F   fault receivers' slip rate times F
 perturb_output.py SRC DST drop-receiver X     the receiver at x = X m removed
 perturb_output.py SRC DST drop-file NAME      the file NAME left out of the copy
+perturb_output.py SRC DST scale-column FILE:COLUMN F   every value of COLUMN in FILE times F
 """
 import csv
 import os
@@ -44,6 +45,14 @@ def main():
     elif mode == "drop-receiver":
         rewrite(os.path.join(fault, "receivers.csv"),
                 lambda r: None if abs(float(r["x"]) - float(value)) < 1e-6 else r)
+    elif mode == "scale-column":
+        name, column = value.split(":")
+        factor = float(sys.argv[5])
+
+        def scale_column(r):
+            r[column] = repr(float(r[column]) * factor)
+            return r
+        rewrite(os.path.join(dst, name), scale_column)
     elif mode == "drop-file":
         os.remove(os.path.join(dst, value))
     else:

@@ -37,9 +37,12 @@ namespace fracas::postprocess
     };
     const auto &damage = field("damage"), &type = field("damage_type"),
                &activation = field("activation_time"), &slip = field("slip"),
-               &opening             = field("opening");
-    const core::OfflineData   &data = view.offline_data();
-    const core::Interfaces    &in   = data.interfaces;
+               &opening = field("opening");
+    // With energy accounting only.
+    const std::vector<double> *mode_one = law->field("mode_one_work"),
+                              *mode_two = law->field("mode_two_work");
+    const core::OfflineData   &data     = view.offline_data();
+    const core::Interfaces    &in       = data.interfaces;
     const core::PointGeometry &points =
       data.points[static_cast<unsigned>(core::InterfaceClass::breakable)];
     const unsigned int k =
@@ -62,6 +65,11 @@ namespace fracas::postprocess
             f.slip += std::abs(slip[p]) / nq;
             f.opening += opening[p] / nq;
             d_max = std::max(d_max, damage[p]);
+            if (mode_one && mode_two)
+              {
+                f.mode_one_work += points.weight[p] * (*mode_one)[p];
+                f.mode_two_work += points.weight[p] * (*mode_two)[p];
+              }
             if (!std::isnan(activation[p]))
               f.activation = std::min(f.activation, activation[p]);
           }
@@ -77,6 +85,9 @@ namespace fracas::postprocess
         f.x1                      = xm[2 * nodes[1]];
         f.y1                      = xm[2 * nodes[1] + 1];
         f.length                  = in.length[i];
+        const double nan          = std::numeric_limits<double>::quiet_NaN();
+        f.mode_one_work           = mode_one ? f.mode_one_work / f.length : nan;
+        f.mode_two_work           = mode_two ? f.mode_two_work / f.length : nan;
         result.push_back(f);
       }
     return result;
@@ -169,8 +180,9 @@ namespace fracas::postprocess
     void
     finalize(const View &view) override
     {
-      const auto          fractures = collect_fractures(view, threshold);
-      std::vector<double> rows;
+      constexpr std::size_t n_columns = 12;
+      const auto            fractures = collect_fractures(view, threshold);
+      std::vector<double>   rows;
       for (const auto &f : fractures)
         rows.insert(rows.end(),
                     {f.x0,
@@ -182,17 +194,19 @@ namespace fracas::postprocess
                      f.type,
                      f.activation,
                      f.slip,
-                     f.opening});
+                     f.opening,
+                     f.mode_one_work,
+                     f.mode_two_work});
       const auto all = Utilities::MPI::gather(view.communicator(), rows, 0);
       if (Utilities::MPI::this_mpi_process(view.communicator()) != 0)
         return;
       std::vector<std::vector<double>> sorted;
       for (const auto &part : all)
-        for (std::size_t k = 0; k + 10 <= part.size(); k += 10)
-          sorted.emplace_back(part.begin() + k, part.begin() + k + 10);
+        for (std::size_t k = 0; k + n_columns <= part.size(); k += n_columns)
+          sorted.emplace_back(part.begin() + k, part.begin() + k + n_columns);
       std::sort(sorted.begin(), sorted.end());
       std::ofstream out(view.output_directory() + "/fractures.csv");
-      out << "x0,y0,x1,y1,length,D,D_T,t_activation,slip,opening\n"
+      out << "x0,y0,x1,y1,length,D,D_T,t_activation,slip,opening,G_I,G_II\n"
           << std::setprecision(10);
       for (const auto &r : sorted)
         for (std::size_t c = 0; c < r.size(); ++c)
@@ -265,7 +279,8 @@ namespace fracas::postprocess
     "The activated off-fault fractures (needs a Breakable law): vtu/fractures_NNNNN.pvtu "
     "per output step indexed by fractures.pvd (line cells with damage D, type D_T, "
     "activation time [s], slip and opening [m], each the mean over the edge's points), and "
-    "fractures.csv at the end (x0,y0,x1,y1,length,D,D_T,t_activation,slip,opening); "
+    "fractures.csv at the end (x0,y0,x1,y1,length,D,D_T,t_activation,slip,opening,G_I,G_II: "
+    "the mode I and II cohesive work per unit length in J/m^2, NaN without energy accounting); "
     "statistics columns fractures_activated, fracture_length, fracture_length_broken "
     "(D >= 0.99), breakable_length [m], fraction_tensile (D_T >= 0.9) and fraction_shear "
     "(D_T <= 0.1) by length, max_interpenetration (the largest overlap -opening of the "

@@ -84,12 +84,12 @@ namespace fracas::interfaces
    * The one loop of every point law over a batch: forms the jump at each
    * integration point in the edge frame (opening along n, slip along
    * t = (n_y, -n_x)), calls the law's point function
-   * law.point<energy>(p, b, opening, slip) (inlined: no virtual call per point),
-   * (p the point, b the interface within the batch), applies the change of
-   * traction T - T0 to both cells' nodes with the
-   * edge's shape functions, and, if @p energy, accumulates the work by the
-   * leapfrog energy identity (each point's W; the work on the cells over the
-   * points whose minus cell is owned here).
+   * law.point<energy>(p, b, opening, slip) (inlined: no virtual call per
+   * point), (p the point, b the interface within the batch), applies the change
+   * of traction T - T0 to both cells' nodes with the edge's shape functions,
+   * and, if @p energy, accumulates the work by the leapfrog energy identity
+   * (each point's W; the work on the cells over the points whose minus cell is
+   * owned here).
    */
   template <bool energy, typename Law>
   inline void
@@ -119,12 +119,12 @@ namespace fracas::interfaces
                                        u[m + 2 * nodes[1] + 1]};
         for (unsigned int q = 0; q < nq; ++q)
           {
-            const std::size_t p  = b * nq + q;
-            const double      s  = points.s[q];
-            const double      jx = (1 - s) * ja[0] + s * jb[0],
-                         jy      = (1 - s) * ja[1] + s * jb[1];
-            const PointTraction t =
-              law.template point<energy>(p, b, jx * nx + jy * ny, jx * tx + jy * ty);
+            const std::size_t p   = b * nq + q;
+            const double      s   = points.s[q];
+            const double      jx  = (1 - s) * ja[0] + s * jb[0],
+                         jy       = (1 - s) * ja[1] + s * jb[1];
+            const PointTraction t = law.template point<energy>(
+              p, b, jx * nx + jy * ny, jx * tx + jy * ty);
             // The change of traction, on the minus side, in x, y.
             const double dn = t.normal - frame.sigma_n0[p],
                          dt = t.shear - frame.tau0[p];

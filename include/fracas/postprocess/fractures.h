@@ -15,6 +15,9 @@ namespace fracas::postprocess
     double damage = 0, type = 0;                       ///< D, D_T [-]
     double activation = 0;                             ///< first time D > 0 [s]
     double slip = 0, opening = 0;                      ///< [m]
+    /// Mode I and mode II cohesive work per unit length (NaN without energy
+    /// accounting) [J/m^2].
+    double mode_one_work = 0, mode_two_work = 0;
   };
 
   /// The breakable interfaces this rank reports (minus cell owned) whose

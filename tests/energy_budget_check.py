@@ -1,0 +1,204 @@
+#!/usr/bin/env python3
+"""Checks of the energy budget (postprocessor `energy budget`, OUTPUT/energy.csv).
+
+  energy_budget_check.py OUTPUT [options]
+
+--max-rel-residual R   |rel_residual| <= R at the last row (the largest over
+                       the second half of the run is printed)
+--positive T1,T2       these terms are > 0 at the end (an effect adds its term)
+--zero T1,T2           these terms are exactly 0 in every row
+--fault-energy         E_G^on = 1/2 (tau_p - tau_r) D_c x (fault length that
+                       slid beyond D_c) and E_H^on = tau_r x integral of the
+                       final slip, each within --rtol-fault, from
+                       OUTPUT/fault/point_state.csv (one point per fault
+                       vertex: each face pair counted once); needs
+                       --strength-drop, --critical-slip, --residual-traction
+--cohesive G_IC,G_IIC  the mode I + mode II cohesive work of the fully broken
+                       fractures (OUTPUT/fractures.csv, D = 1): G_IC x length
+                       for the tensile ones (D_T >= 0.99), G_IIC x length
+                       for the shear ones (D_T <= 0.01), within
+                       --rtol-cohesive; at least min(G) x length for each
+                       mixed-mode one
+--same-as OTHER        every term of every row equals OTHER's (a run on another
+                       number of ranks) within --rtol-same of the row's scale
+
+A check that has nothing to compare fails (no rows, a NaN, no fault point
+beyond D_c, no broken fracture).
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+TERMS = ["dW", "EK", "ER", "ES0", "EG_on", "EG_off", "EH_on", "EH_off", "E_viscous", "E_springs",
+         "E_absorbed", "E_source", "E_nucleation", "L", "residual", "rel_residual"]
+failures = []
+
+
+def check(condition, message):
+    print(("ok:   " if condition else "FAIL: ") + message)
+    if not condition:
+        failures.append(message)
+
+
+def read_rows(directory):
+    path = os.path.join(directory, "energy.csv")
+    if not os.path.exists(path):
+        check(False, f"missing file {path}")
+        return []
+    with open(path) as f:
+        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    check(len(rows) >= 2, f"{path}: {len(rows)} rows (at least 2)")
+    missing = [t for t in TERMS if rows and t not in rows[0]]
+    check(not missing, f"energy.csv has every term column (missing: {missing})")
+    bad = sum(1 for r in rows for t in TERMS if t in r and not math.isfinite(r[t]))
+    check(bad == 0, f"every term finite in every row ({bad} not)")
+    return rows
+
+
+LEFT = ["ER", "EK", "EG_on", "EG_off", "EH_on", "EH_off", "E_viscous", "E_springs", "E_absorbed"]
+
+
+def recomputed_residual(r):
+    """The balance from the terms themselves (not the code's residual column):
+    E_R + E_K + E_G + E_H + numerical terms + Delta W + E_S0^0 - inputs."""
+    return sum(r[t] for t in LEFT) + r["dW"] + r["ES0"] - r["E_source"] - r["E_nucleation"]
+
+
+def residual_check(rows, bound):
+    last = rows[-1]
+    # The code's scale: rel_residual = residual / scale.
+    scale = last["residual"] / last["rel_residual"] if last["rel_residual"] else abs(last["dW"] + last["ES0"])
+    own = recomputed_residual(last)
+    check(abs(own - last["residual"]) <= 1e-9 * abs(scale),
+          f"the residual column is the balance of the terms ({own:.6e} against {last['residual']:.6e} J/m)")
+    relative = [abs(recomputed_residual(r) * last["rel_residual"] / last["residual"])
+                if last["residual"] else abs(r["rel_residual"]) for r in rows if r["t"] >= 0.5 * last["t"]]
+    print(f"figure: rel_residual_end: {own / scale:.3e} -")
+    print(f"figure: rel_residual_max_second_half: {max(relative):.3e} -")
+    print(f"figure: input: {-(last['dW'] + last['ES0']) + last['E_source'] + last['E_nucleation']:.6e} J/m")
+    check(abs(own / scale) <= bound,
+          f"relative residual at t = {last['t']:.4g} s: {own / scale:.3e} (bound {bound:g})")
+
+
+def fault_check(args, rows):
+    path = os.path.join(args.output, "fault", "point_state.csv")
+    if not os.path.exists(path):
+        check(False, f"missing file {path}")
+        return
+    with open(path) as f:
+        points = sorted((float(r["x"]), float(r["slip_path"]), float(r["slip"])) for r in csv.DictReader(f))
+    xs = [p[0] for p in points]
+    # Vertex points: each stands for half of each neighbouring edge.
+    weights = [0.5 * ((xs[min(i + 1, len(xs) - 1)] - xs[i]) + (xs[i] - xs[max(i - 1, 0)]))
+               for i in range(len(xs))]
+    beyond = sum(w for w, p in zip(weights, points) if p[1] >= args.critical_slip)
+    slip_integral = sum(w * abs(p[2]) for w, p in zip(weights, points))
+    check(beyond > 0 and all(map(math.isfinite, (beyond, slip_integral))),
+          f"{len(points)} fault points, {beyond:.6g} m slid beyond D_c")
+    expected_g = 0.5 * args.strength_drop * args.critical_slip * beyond
+    expected_h = args.residual_traction * slip_integral
+    last = rows[-1]
+    for name, value, expected in (("EG_on", last["EG_on"], expected_g), ("EH_on", last["EH_on"], expected_h)):
+        error = (value - expected) / expected if expected else math.inf
+        print(f"figure: {name}_error: {error:.3e} - ({value:.6e} against {expected:.6e} J/m)")
+        check(abs(error) <= args.rtol_fault, f"{name} within {100 * args.rtol_fault:g} % of the exact value "
+              f"({100 * error:+.3f} %)")
+
+
+def cohesive_check(args, rows):
+    """Pure-mode broken fractures dissipate G_IC (D_T >= 0.99) or G_IIC
+    (D_T <= 0.01) per unit length, exactly by the law; a mixed-mode one at
+    least min(G_IC, G_IIC): with cohesion (1 - D) C_i in each mode and D =
+    sqrt(D_I^2 + D_II^2), W = 2 int (1 - D) (G_IC dD_I + G_IIC dD_II) >= G_min,
+    up to sqrt(2) G on a straight path in (D_I, D_II)."""
+    path = os.path.join(args.output, "fractures.csv")
+    if not os.path.exists(path):
+        check(False, f"missing file {path}")
+        return
+    g_one, g_two = (float(v) for v in args.cohesive.split(","))
+    with open(path) as f:
+        broken = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f) if float(r["D"]) >= 1.0]
+    check(broken and all(math.isfinite(r["G_I"] + r["G_II"]) for r in broken),
+          f"{len(broken)} fully broken fractures (D = 1), each with its cohesive work")
+    groups = (("tensile", g_one, [r for r in broken if r["D_T"] >= 0.99]),
+              ("shear", g_two, [r for r in broken if r["D_T"] <= 0.01]))
+    check(sum(len(g[2]) for g in groups) > 0, "pure-mode broken fractures to compare")
+    for name, g, group in groups:
+        if not group:
+            print(f"no pure {name} fracture")
+            continue
+        work = sum((r["G_I"] + r["G_II"]) * r["length"] for r in group)
+        expected = g * sum(r["length"] for r in group)
+        error = (work - expected) / expected
+        print(f"figure: cohesive_work_error_{name}: {error:.3e} - ({len(group)} fractures)")
+        check(abs(error) <= args.rtol_cohesive,
+              f"pure {name} fractures: mode I + mode II work = G x length within "
+              f"{100 * args.rtol_cohesive:g} % ({100 * error:+.3f} %)")
+    mixed = [r for r in broken if 0.01 < r["D_T"] < 0.99]
+    if mixed:
+        ratios = [(r["G_I"] + r["G_II"]) / min(g_one, g_two) for r in mixed]
+        total = sum((r["G_I"] + r["G_II"]) * r["length"] for r in mixed) / (
+            min(g_one, g_two) * sum(r["length"] for r in mixed))
+        print(f"figure: mixed_mode_work_over_G: {total:.4f} - (aggregate; per fracture "
+              f"{min(ratios):.4f} to {max(ratios):.4f}, {len(mixed)} fractures)")
+        check(min(ratios) >= 1 - 1e-3, f"every mixed-mode fracture dissipates at least G_min "
+              f"(smallest {min(ratios):.5f} G_min)")
+
+
+def same_check(args, rows):
+    other = read_rows(args.same_as)
+    check(len(other) == len(rows), f"{len(rows)} and {len(other)} rows")
+    worst = 0.0
+    for a, b in zip(rows, other):
+        scale = max(abs(a[t]) for t in TERMS if t not in ("L", "rel_residual"))
+        for t in TERMS:
+            if t == "rel_residual":
+                continue
+            reference = scale if t != "L" else max(abs(a[t]), 1.0)
+            worst = max(worst, abs(a[t] - b[t]) / max(reference, 1e-300))
+    print(f"figure: largest_difference_between_runs: {worst:.3e} - (relative to each row's largest term)")
+    check(worst <= args.rtol_same, f"every term the same within {args.rtol_same:g} of the row's scale")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("output")
+    parser.add_argument("--max-rel-residual", type=float)
+    parser.add_argument("--positive", default="")
+    parser.add_argument("--zero", default="")
+    parser.add_argument("--fault-energy", action="store_true")
+    parser.add_argument("--strength-drop", type=float)
+    parser.add_argument("--critical-slip", type=float)
+    parser.add_argument("--residual-traction", type=float)
+    parser.add_argument("--rtol-fault", type=float, default=0.02)
+    parser.add_argument("--cohesive")
+    parser.add_argument("--rtol-cohesive", type=float, default=0.02)
+    parser.add_argument("--same-as")
+    parser.add_argument("--rtol-same", type=float, default=1e-10)
+    args = parser.parse_args()
+    rows = read_rows(args.output)
+    if rows:
+        last = rows[-1]
+        print("end: " + ", ".join(f"{t} {last[t]:.6e}" for t in TERMS))
+        if args.max_rel_residual is not None:
+            residual_check(rows, args.max_rel_residual)
+        for term in filter(None, args.positive.split(",")):
+            print(f"figure: {term}: {last[term]:.6e} J/m")
+            check(last[term] > 0, f"{term} > 0 at the end ({last[term]:.4e})")
+        for term in filter(None, args.zero.split(",")):
+            nonzero = sum(1 for r in rows if r[term] != 0)
+            check(nonzero == 0, f"{term} exactly 0 in every row ({nonzero} rows not)")
+        if args.fault_energy:
+            fault_check(args, rows)
+        if args.cohesive:
+            cohesive_check(args, rows)
+        if args.same_as:
+            same_check(args, rows)
+    print(f"{len(failures)} check(s) failed" if failures else "all checks passed")
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
