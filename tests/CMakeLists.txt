@@ -467,3 +467,13 @@ budget_must_fail(half-fracture-energy "EG_on within 2 %" fault/tpv3-200m-1-rank 
 budget_must_fail(heat-sign "relative residual at t = " fault/tpv3-200m-1-rank EH_on -1 --max-rel-residual 0.01)
 budget_must_fail(radiated-twice "every term the same within" "fault/tpv3-200m-1-rank;fault/tpv3-200m-2-ranks"
   ER 2 --same-as output-tpv3-200m-2)
+# S_0 across the sliding fault (x = +-10 km): at the crossing vertex the
+# split nodes tie copies inside and outside V_0; the tie's and the traction's
+# work there crosses S_0 (measured residual 2.2e-6; counting the vertex as
+# half inside without it left 7.7e-3, so the bound 1e-4 catches that).
+fracas_run(energy/tpv3-s0-across-fault-run output-energy-tpv3-crossing ${FRACAS} ${TPV3_PRM}
+  --set "Mesh/Rectangle/Fault element size=200" --set "Postprocessors/List of postprocessors=fault, energy budget"
+  --set "Mesh/Rectangle/S0 half-length=10000" --set "Mesh/Rectangle/S0 half-width=6000"
+  --output output-energy-tpv3-crossing)
+fracas_check(energy/tpv3-s0-across-fault energy/tpv3-s0-across-fault-run ${BUDGET} output-energy-tpv3-crossing
+  --max-rel-residual 1e-4 --positive ER,EG_on,EH_on)

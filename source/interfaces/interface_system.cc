@@ -197,6 +197,9 @@ namespace fracas::interfaces
   InterfaceSystem::set_energy_volume(const core::EnergyVolume &volume)
   {
     surface = std::make_unique<SurfaceWork>();
+    for (auto &l : laws)
+      if (l)
+        l->set_energy_volume(volume);
     if (!volume.whole_domain)
       surface->initialize(*data, volume, [this](std::uint32_t i) {
         return law_of_interface(i);

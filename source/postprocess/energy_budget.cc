@@ -80,14 +80,14 @@ namespace fracas::postprocess
    * . v from the interface tractions on the S_0 edges (the inside cell's
    * velocity, summed every step with the leapfrog identity), E_S0^0 = -int
    * int_S0 T0 . v in closed form (sigma0 n . u); E_G and E_H from the
-   * interface laws' per-point works at the points inside V_0 (a vertex
-   * point on S_0 counts half): on the fault (friction work - heat, heat),
-   * off it (mode I + mode II cohesion + friction work - heat, heat); the
-   * numerical terms: the damping's dissipation per cell, the energy in the
-   * springs (glue springs and SIPG's consistency term with sigma0 . n [u],
-   * the point laws' elastic loading and contact: their work on the jump
-   * minus the dissipated part) and, for the whole domain, the boundary
-   * dashpots' absorbed energy (then E_S0^0 is the outer boundary's).
+   * interface laws' per-point works at the points inside V_0 (a split-node
+   * vertex on S_0 does its work through S_0, counted in E_R): on the fault
+   * (friction work - heat, heat), off it (mode I + mode II cohesion + friction
+   * work - heat, heat); the numerical terms: the damping's dissipation per
+   * cell, the energy in the springs (glue springs and SIPG's consistency term
+   * with sigma0 . n [u], the point laws' elastic loading and contact: their
+   * work on the jump minus the dissipated part) and, for the whole domain, the
+   * boundary dashpots' absorbed energy (then E_S0^0 is the outer boundary's).
    */
   class EnergyBudget : public Interface
   {
@@ -282,7 +282,11 @@ namespace fracas::postprocess
         {
           const auto &surface = view.interfaces().surface_work();
           t[ER]               = -surface.change_work();
-          t[ES0]              = -surface.initial_traction_work(u.data(), s0);
+          for (const auto c :
+               {core::InterfaceClass::fault, core::InterfaceClass::breakable})
+            if (const auto *law = view.interfaces().law(c))
+              t[ER] -= law->surface_work();
+          t[ES0] = -surface.initial_traction_work(u.data(), s0);
           return;
         }
       const auto &b = view.offline_data().boundary;
@@ -356,15 +360,19 @@ namespace fracas::postprocess
           const auto *ruptured = fault ? law->field("time_slip_rate") : nullptr;
           const auto &tau0     = field_of(*law, "initial_shear_traction");
           const auto *slip     = fault ? &field_of(*law, "slip") : nullptr;
-          const double on_surface = points.at_vertices ? 0.5 : 0.0;
+          // An edge point on S_0 is outside V_0; a split-node vertex there
+          // counts with the share of its length inside (the law's
+          // volume_share), the rest of its work crossing S_0 (surface_work()).
+          const auto *volume_share = law->field("volume_share");
           for (std::size_t p = 0; p < points.n(); ++p)
             {
               if (!points.reported[p])
                 continue;
               const double w =
-                points.weight[p] * view.energy_volume().share(points.x[p],
-                                                              points.y[p],
-                                                              on_surface);
+                points.weight[p] *
+                (volume_share ?
+                   (*volume_share)[p] :
+                   view.energy_volume().share(points.x[p], points.y[p], 0.0));
               if (w == 0)
                 continue;
               const double cohesion =

@@ -4,6 +4,7 @@
 #include <fracas/base/plugin_registry.h>
 #include <fracas/core/couplings.h>
 #include <fracas/core/edge_quadrature.h>
+#include <fracas/core/energy_volume.h>
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
 
@@ -194,6 +195,22 @@ namespace fracas::interfaces
           weight[q] = setup.quadrature.w[q] * length;
         }
       return setup.quadrature.n;
+    }
+
+    /// The budget's volume V_0 (after initialize()); laws whose points can
+    /// sit on S_0 itself account the work through it there.
+    virtual void
+    set_energy_volume(const core::EnergyVolume &volume)
+    {
+      (void)volume;
+    }
+
+    /// Work done on V_0 by this law's forces at its points on S_0 so far
+    /// (with accounting; this rank) [J/m].
+    virtual double
+    surface_work() const
+    {
+      return 0;
     }
 
     /**

@@ -38,7 +38,37 @@ namespace fracas::interfaces
     std::vector<double> dissipated; ///< W per point [J/m^2]
     double work_on_bulk = 0; ///< work of the traction change on the cells [J/m]
     bool   started      = false;
+    // Vertex points on the energy budget's S_0 (the fault crossing it), with
+    // accounting only: per node copy its slot (or no_slot), per slot the
+    // previous force change and displacement (x, y each), and the work of
+    // those changes (fault traction and the tie) on the copies inside V_0.
+    static constexpr std::uint32_t no_slot = 0xffffffffu;
+    std::vector<std::uint32_t>     surface_slot;
+    std::vector<double>            surface_previous;
+    /// Per point: the share of its length inside V_0 (1, 0, or between for
+    /// a vertex on S_0); the vertices on S_0.
+    std::vector<double>        volume_share;
+    std::vector<std::uint32_t> surface_points;
+    double                     surface_work    = 0;
+    bool                       surface_started = false;
   };
+
+  /// The work of the force change g on an inside copy at displacement u
+  /// (leapfrog identity, as account_point_work).
+  inline void
+  account_surface_copy(PointFrame         &frame,
+                       const std::uint32_t slot,
+                       const double        gx,
+                       const double        gy,
+                       const double        ux,
+                       const double        uy)
+  {
+    double *q = &frame.surface_previous[4 * std::size_t(slot)];
+    if (frame.surface_started)
+      frame.surface_work +=
+        0.5 * ((q[0] + gx) * (ux - q[2]) + (q[1] + gy) * (uy - q[3]));
+    q[0] = gx, q[1] = gy, q[2] = ux, q[3] = uy;
+  }
 
   /**
    * The leapfrog energy identity at point p (weight w, normal n): the work of
@@ -235,11 +265,23 @@ namespace fracas::interfaces
             const unsigned int side = points.copy_plus[c];
             const std::size_t  k    = points.copy_dof[c];
             const double       m    = 1.0 / inverse_mass[points.copy_cell[c]];
-            force[k]                = m * acceleration[side][0];
-            force[k + 1]            = m * acceleration[side][1];
+            const double       before[2] = {force[k], force[k + 1]};
+            force[k]                     = m * acceleration[side][0];
+            force[k + 1]                 = m * acceleration[side][1];
+            if constexpr (energy)
+              if (!frame.surface_slot.empty() &&
+                  frame.surface_slot[c] != PointFrame::no_slot)
+                account_surface_copy(frame,
+                                     frame.surface_slot[c],
+                                     force[k] - before[0],
+                                     force[k + 1] - before[1],
+                                     u[k],
+                                     u[k + 1]);
           }
       }
     frame.started = true;
+    if constexpr (energy)
+      frame.surface_started = !frame.surface_slot.empty();
   }
 
   /// Whether a point law has the split-node point function split_point<>().
@@ -307,6 +349,67 @@ namespace fracas::interfaces
       frame.shear  = frame.tau0;
     }
 
+    /**
+     * Vertex points on S_0 (the fault crossing it): the tie and the fault
+     * traction move force between the copies inside and outside V_0, so
+     * their work on the inside copies is work through S_0 (surface_work());
+     * the point itself counts as outside V_0.
+     */
+    void
+    set_energy_volume(const core::EnergyVolume &volume) override
+    {
+      frame.surface_slot.clear();
+      frame.surface_previous.clear();
+      frame.surface_points.clear();
+      if (!points->at_vertices || volume.whole_domain)
+        return;
+      std::vector<std::uint32_t> slot(points->copy_cell.size(),
+                                      PointFrame::no_slot);
+      std::uint32_t              n = 0;
+      frame.volume_share.assign(points->n(), 0.0);
+      for (std::size_t p = 0; p < points->n(); ++p)
+        {
+          frame.volume_share[p] = volume.share(points->x[p], points->y[p], -1);
+          if (frame.volume_share[p] >= 0)
+            continue;
+          frame.volume_share[p] = inside_share(volume, p);
+          frame.surface_points.push_back(p);
+          for (std::uint32_t c = points->copy_begin[p];
+               c < points->copy_begin[p + 1];
+               ++c)
+            if (volume.cell_inside[points->copy_cell[c]])
+              slot[c] = n++;
+        }
+      add_field("volume_share", &frame.volume_share);
+      if (n == 0)
+        return;
+      frame.surface_slot = std::move(slot);
+      frame.surface_previous.assign(4 * std::size_t(n), 0.0);
+    }
+
+    /**
+     * The tie's and the fault traction's work on the inside copies at the
+     * vertices on S_0, plus the share of the point's traction change that the
+     * budget attributes to V_0 (its volume_share of w int (T - T0) . d[u]):
+     * what crosses S_0 there.
+     */
+    double
+    surface_work() const override
+    {
+      double work = frame.surface_work;
+      for (const std::uint32_t p : frame.surface_points)
+        {
+          const double nx = points->nx[p], ny = points->ny[p];
+          const double jx      = frame.previous_jump[2 * p],
+                       jy      = frame.previous_jump[2 * p + 1];
+          const double initial = frame.sigma_n0[p] * (jx * nx + jy * ny) +
+                                 frame.tau0[p] * (jx * ny - jy * nx);
+          work += frame.volume_share[p] * points->weight[p] *
+                  (frame.dissipated[p] - initial);
+        }
+      return work;
+    }
+
     void
     set_accounting(const bool on) override
     {
@@ -356,6 +459,26 @@ namespace fracas::interfaces
       return frame.work_on_bulk;
     }
 
+  private:
+    /// The share of vertex point p's length inside V_0: of the half edges to
+    /// its neighbours along the fault (points p - 1 and p + 1, ordered by (x,
+    /// y)), those towards a neighbour inside.
+    double
+    inside_share(const core::EnergyVolume &volume, const std::size_t p) const
+    {
+      double inside = 0, total = 0;
+      for (const std::size_t q : {p - 1, p + 1})
+        if (q < points->n())
+          {
+            const double half = 0.5 * std::hypot(points->x[q] - points->x[p],
+                                                 points->y[q] - points->y[p]);
+            total += half;
+            inside += half * volume.share(points->x[q], points->y[q], 0.5);
+          }
+      return total > 0 ? inside / total : 0.5;
+    }
+
+  public:
     void
     add_stiffness_row_sums(const std::vector<double> &mass,
                            std::vector<double>       &row_sums) const override
