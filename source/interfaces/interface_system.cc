@@ -4,6 +4,7 @@
 
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
+#include <fracas/core/leapfrog_work.h>
 #include <fracas/core/offline_data_builder.h>
 #include <fracas/interfaces/interface_system.h>
 
@@ -391,12 +392,10 @@ namespace fracas::interfaces
             // opposite.
             t[0] *= e.sign;
             t[1] *= e.sign;
-            double *p = &previous[4 * (2 * k + q)];
-            if (started)
-              work +=
-                0.5 * e.weight[q] *
-                ((p[0] + t[0]) * (x[0] - p[2]) + (p[1] + t[1]) * (x[1] - p[3]));
-            p[0] = t[0], p[1] = t[1], p[2] = x[0], p[3] = x[1];
+            work +=
+              e.weight[q] *
+              core::leapfrog_work(
+                &previous[4 * (2 * k + q)], t[0], t[1], x[0], x[1], started);
           }
       }
     started = true;

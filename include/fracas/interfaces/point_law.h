@@ -1,6 +1,7 @@
 #ifndef fracas_interfaces_point_law_h
 #define fracas_interfaces_point_law_h
 
+#include <fracas/core/leapfrog_work.h>
 #include <fracas/interfaces/interface_law.h>
 
 #include <algorithm>
@@ -63,11 +64,13 @@ namespace fracas::interfaces
                        const double        ux,
                        const double        uy)
   {
-    double *q = &frame.surface_previous[4 * std::size_t(slot)];
-    if (frame.surface_started)
-      frame.surface_work +=
-        0.5 * ((q[0] + gx) * (ux - q[2]) + (q[1] + gy) * (uy - q[3]));
-    q[0] = gx, q[1] = gy, q[2] = ux, q[3] = uy;
+    frame.surface_work +=
+      core::leapfrog_work(&frame.surface_previous[4 * std::size_t(slot)],
+                          gx,
+                          gy,
+                          ux,
+                          uy,
+                          frame.surface_started);
   }
 
   /**
