@@ -42,7 +42,7 @@ namespace fracas::core
   }
 
   template <bool damped, bool account, bool store_stress>
-  double
+  void
   ElasticOperator::cell_loop(const std::uint32_t begin,
                              const std::uint32_t end,
                              const double        dt,
@@ -53,9 +53,8 @@ namespace fracas::core
                              double             *dissipation,
                              double             *stress) const
   {
-    const double *area       = data.cells.area.data();
-    const double *grad       = data.cells.gradient.data();
-    double        dissipated = 0;
+    const double *area = data.cells.area.data();
+    const double *grad = data.cells.gradient.data();
     for (std::uint32_t c = begin; c < end; ++c)
       {
         double *uc = u + 6 * std::size_t(c), *vc = v + 6 * std::size_t(c),
@@ -98,7 +97,6 @@ namespace fracas::core
                                   (rate_old[1] + rate[1]) * rate[1] +
                                   0.5 * (rate_old[2] + rate[2]) * rate[2]);
                 dissipation[c] += d;
-                dissipated += d;
               }
           }
         const double a = area[c];
@@ -108,10 +106,9 @@ namespace fracas::core
             fc[2 * i + 1] = -a * (s[2] * gx[i] + s[1] * gy[i]);
           }
       }
-    return dissipated;
   }
 
-  double
+  void
   ElasticOperator::advance_cells(const std::uint32_t begin,
                                  const std::uint32_t end,
                                  const double        dt,
@@ -122,7 +119,7 @@ namespace fracas::core
                                  double             *dissipation,
                                  double             *stress) const
   {
-    const auto run = [&](auto damped, auto accounted) {
+    const auto run = [&](auto damped, auto accounted) -> void {
       constexpr bool d = decltype(damped)::value,
                      a = decltype(accounted)::value;
       return stress ?

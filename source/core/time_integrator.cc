@@ -240,7 +240,12 @@ namespace fracas::core
   EnergyAccount
   TimeIntegrator::energy_account() const
   {
-    return account;
+    // The damping's share is summed from the per-cell record when asked.
+    EnergyAccount result = account;
+    result.viscous       = 0;
+    for (const double d : cell_viscous)
+      result.viscous += d;
+    return result;
   }
 
   void
@@ -254,31 +259,30 @@ namespace fracas::core
     apply_dashpots(dt);
     const std::uint32_t n_send  = data.cells.n_send,
                         n_owned = data.cells.n_owned;
-    double dissipated           = op.advance_cells(0,
-                                         n_send,
-                                         dt,
-                                         inverse_mass.data(),
-                                         u.data(),
-                                         v.data(),
-                                         f.data(),
-                                         dissipation,
-                                         cell_stress);
+    op.advance_cells(0,
+                     n_send,
+                     dt,
+                     inverse_mass.data(),
+                     u.data(),
+                     v.data(),
+                     f.data(),
+                     dissipation,
+                     cell_stress);
     exchange.start(u.data());
-    dissipated += op.advance_cells(n_send,
-                                   n_owned,
-                                   dt,
-                                   inverse_mass.data(),
-                                   u.data(),
-                                   v.data(),
-                                   f.data(),
-                                   dissipation,
-                                   cell_stress);
+    op.advance_cells(n_send,
+                     n_owned,
+                     dt,
+                     inverse_mass.data(),
+                     u.data(),
+                     v.data(),
+                     f.data(),
+                     dissipation,
+                     cell_stress);
     exchange.finish();
     add_coupling_forces(time + dt);
     v_now_valid = false;
     if (accounting)
       {
-        account.viscous += dissipated;
         account.source_work += 0.5 * dt *
                                (source.work_rate(time, v.data()) +
                                 source.work_rate(time + dt, v.data()));

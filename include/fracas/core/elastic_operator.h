@@ -30,12 +30,12 @@ namespace fracas::core
      * for the damping, the new v (the mid-step velocity). One read and one
      * write of u, v, f per cell and step. If @p dissipation is given (energy
      * accounting), adds to it per cell the energy the damping dissipated over
-     * the step, dt A eta eps_dot : eps_dot, and returns their sum (else 0).
+     * the step, dt A eta eps_dot : eps_dot.
      * With dt = 0 it only computes the forces. If @p stress
      * is given, each cell's elastic stress at the new u is stored there (3 per
      * cell), for the interface laws that need it.
      */
-    double
+    void
     advance_cells(std::uint32_t begin,
                   std::uint32_t end,
                   double        dt,
@@ -90,7 +90,7 @@ namespace fracas::core
 
   private:
     template <bool damped, bool account, bool store_stress>
-    double
+    void
     cell_loop(std::uint32_t begin,
               std::uint32_t end,
               double        dt,

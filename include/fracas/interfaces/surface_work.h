@@ -23,6 +23,8 @@ namespace fracas::interfaces
    * and the initial traction's work in closed form, sum_q w_q sigma0 n_out .
    * u (sigma0 is constant). Each S_0 edge is counted by the rank that owns
    * its inside cell. Runs only with energy accounting and an S_0.
+   * InterfaceSystem owns it (its methods are in interface_system.cc, which
+   * knows the laws).
    */
   class SurfaceWork
   {
