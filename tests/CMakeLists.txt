@@ -386,7 +386,14 @@ fracas_check(damage/low-resolution-2km-twin-energy-budget damage/low-resolution-
   output-low-resolution-2km-twin --max-rel-residual 0.01 --zero EG_off,EH_off)
 # Mesh dependency (check.py mesh-dependency) is not a ctest yet: on this
 # case the damage reaches the edge of the breakable band, so the damage-zone
-# widths measure the band, not the physics (see the issue 9 note).
+# widths measure the band, not the physics; with more damping and a wider
+# band the widths end inside it but differ by more than 20 % between two
+# meshes (benchmarks/mesh-dependency). The check refuses widths at the band
+# edge: the run compared with itself, everything equal, must fail on that.
+fracas_check(damage/mesh-dependency-fails-at-band-edge damage/low-resolution-2km-run ${CHECK} expect-failure
+  --pattern "damage_zone_width_10R0: .* end inside the breakable band" --
+  ${CHECK} mesh-dependency --rtol 0.2 --atol 0.15 --band 2387.6 --band-margin 119.4
+  output-low-resolution-2km output-low-resolution-2km)
 
 # Hard cases stay finite (each ~10 s): the low-resolution case at h = 0.2 R_0
 # over 20 R_0 / c_s with S = 1.5 and 2.0 and a step nucleation patch (the

@@ -33,8 +33,9 @@ Subcommands (the command to test follows `--`):
                                            fractures mostly on the extensional
                                            side, none in the high-cohesion twin,
                                            the damage run slower over A-B R_0
-  mesh-dependency --rtol R --atol D DIR_A DIR_B
+  mesh-dependency --rtol R --atol D [--band W --band-margin M] DIR_A DIR_B
                                            two meshes of one damage case agree
+                                           (widths inside the band by M)
   damage-plate --plate-mode one|two --fracture-energy G [--sigma S --fs F --fd F --dc D] DIR
                                            every breakable interface broke (D >=
                                            0.99), the mode's cohesive work is G x
@@ -458,6 +459,15 @@ def mesh_dependency(args):
         x, y = float(a[column]), float(b[column])
         check(x > 0 and abs(x - y) <= args.rtol * max(x, y),
               f"{column}: {x:.4g} and {y:.4g} within {100 * args.rtol:g} %")
+    # A width at the edge of the breakable band measures the band: it must
+    # end inside it (by --band-margin) to count as the physics' width.
+    check(len(widths) > 0, f"{len(widths)} damage-zone widths compared")
+    if args.band is not None:
+        edge = args.band - args.band_margin
+        for column in widths:
+            x, y = float(a[column]), float(b[column])
+            check(max(x, y) < edge, f"{column}: {x:.4g} and {y:.4g} end inside the breakable band "
+                  f"(below {edge:.4g} m: the band does not set them)")
     histograms = []
     for d in args.dirs:
         with open(os.path.join(d, "fracture_orientation.csv")) as f:
@@ -606,6 +616,8 @@ def main():
     parser.add_argument("--max-speed", type=float, default=math.inf)
     parser.add_argument("--max-interpenetration", type=float)
     parser.add_argument("--min-share", type=float, default=0.5)
+    parser.add_argument("--band", type=float, help="half-width of the breakable band [m]")
+    parser.add_argument("--band-margin", type=float, default=0.0, help="[m]")
     parser.add_argument("--r0", type=float)
     parser.add_argument("--cs", type=float)
     parser.add_argument("--fracture-energy", type=float)
