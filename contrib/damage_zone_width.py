@@ -56,7 +56,7 @@ def main():
         mean, std = statistics.mean(samples), statistics.pstdev(samples)
         sem = std / math.sqrt(len(samples))
         single = [envelope(points, tip, station - args.column, 2 * args.column, args.side) for tip in (1, -1)]
-        print(f"{station:12g}  {mean:.2f}  {std:.2f}  {sem:.2f}  ({len(samples)})  {single[0]:.2f} / {single[1]:.2f}")
+        print(f"{station:12g}  {mean:.3f}  {std:.3f}  {sem:.3f}  ({len(samples)})  {single[0]:.3f} / {single[1]:.3f}")
         print(f"figure: envelope_mean_at_{station:g}_R0: {mean:.3f} R_0 (s.e.m. {sem:.3f})")
 
 

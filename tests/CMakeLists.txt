@@ -390,6 +390,10 @@ fracas_check(damage/low-resolution-2km-twin-energy-budget damage/low-resolution-
 # band the widths end inside it but differ by more than 20 % between two
 # meshes (benchmarks/mesh-dependency). The check refuses widths at the band
 # edge: the run compared with itself, everything equal, must fail on that.
+# contrib/damage_zone_width.py (the envelope sampled over a window and both
+# tips) on a network with a known envelope.
+fracas_test(damage/damage-zone-width-script ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/damage_zone_width_check.py ${PROJECT_SOURCE_DIR}/contrib/damage_zone_width.py)
 fracas_check(damage/mesh-dependency-fails-at-band-edge damage/low-resolution-2km-run ${CHECK} expect-failure
   --pattern "damage_zone_width_10R0: .* end inside the breakable band" --
   ${CHECK} mesh-dependency --rtol 0.2 --atol 0.15 --band 2387.6 --band-margin 119.4
