@@ -628,7 +628,7 @@ def main():
     parser.add_argument("dirs", nargs="*")
     args = parser.parse_intermixed_args(rest)
     command = commands[0] if commands else []
-    {
+    modes = {
         "expect-error": lambda: expect_error(args, command),
         "figures": lambda: figures(args, command),
         "mesh": lambda: mesh(args, command),
@@ -649,7 +649,11 @@ def main():
         "convergence": lambda: convergence(args, command),
         "energy-drift": lambda: energy_drift(args),
         "column-bound": lambda: column_bound(args),
-    }[args.mode]()
+    }
+    try:
+        modes[args.mode]()
+    except FileNotFoundError as error:  # an output the check needs is missing: a failed check
+        check(False, f"missing file {error.filename}")
     print(f"{len(failures)} check(s) failed" if failures else "all checks passed")
     sys.exit(1 if failures else 0)
 
