@@ -257,27 +257,22 @@ namespace fracas::core
     // The work of the non-conservative forces G over [t_n, t_n+1] follows
     // the leapfrog energy identity, dt/2 (G_n + G_n+1) . v_n+1/2.
     apply_dashpots(dt);
-    const std::uint32_t n_send  = data.cells.n_send,
-                        n_owned = data.cells.n_owned;
-    op.advance_cells(0,
-                     n_send,
-                     dt,
-                     inverse_mass.data(),
-                     u.data(),
-                     v.data(),
-                     f.data(),
-                     dissipation,
-                     cell_stress);
+    const auto advance = [&](const std::uint32_t begin,
+                             const std::uint32_t end) {
+      op.advance_cells(begin,
+                       end,
+                       dt,
+                       inverse_mass.data(),
+                       u.data(),
+                       v.data(),
+                       f.data(),
+                       dissipation,
+                       cell_stress);
+    };
+    // The cells other ranks need first, then the rest while their u travels.
+    advance(0, data.cells.n_send);
     exchange.start(u.data());
-    op.advance_cells(n_send,
-                     n_owned,
-                     dt,
-                     inverse_mass.data(),
-                     u.data(),
-                     v.data(),
-                     f.data(),
-                     dissipation,
-                     cell_stress);
+    advance(data.cells.n_send, data.cells.n_owned);
     exchange.finish();
     add_coupling_forces(time + dt);
     v_now_valid = false;
