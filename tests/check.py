@@ -33,9 +33,10 @@ Subcommands (the command to test follows `--`):
                                            fractures mostly on the extensional
                                            side, none in the high-cohesion twin,
                                            the damage run slower over A-B R_0
-  mesh-dependency --rtol R --atol D [--band W --band-margin M] DIR_A DIR_B
+  mesh-dependency --rtol R --atol D --r0 R0 [--along A:B] [--band W --band-margin M --max-at-edge F] DIR_A DIR_B
                                            two meshes of one damage case agree
-                                           (widths inside the band by M)
+                                           (the along-fault width over A-B R_0,
+                                           at most F of its columns at the band)
   damage-plate --plate-mode one|two --fracture-energy G [--sigma S --fs F --fd F --dc D] DIR
                                            every breakable interface broke (D >=
                                            0.99), the mode's cohesive work is G x
@@ -446,28 +447,62 @@ def damage_case(args):
               f"{label}: the damage run is slower over {args.over} R_0 ({speeds[0]:.3f} < {speeds[1]:.3f} c_s)")
 
 
+def damage_zone_width_module():
+    """contrib/damage_zone_width.py, the users' analysis, so the check measures what they measure."""
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "contrib"))
+    import damage_zone_width
+    return damage_zone_width
+
+
+def along_fault_widths(args):
+    """The along-fault damage-zone width of each run [R_0]: mean, s.e., columns, columns at the band edge."""
+    width = damage_zone_width_module()
+    start, stop = (float(v) for v in args.along.split(":"))
+    band = args.band / args.r0 if args.band is not None else None
+    result = []
+    for d in args.dirs:
+        points = width.midpoints(d, 0.01, args.r0)
+        mean, error, count, at_edge, tips = width.along_fault_width(points, start, stop, band=band,
+                                                                    margin=args.band_margin / args.r0)
+        print(f"figure: damage_zone_width_{start:g}_{stop:g}_R0: {mean:.4f} R_0 (s.e. {error:.4f}, tips "
+              f"{tips[0]:.3f} / {tips[1]:.3f}, {count} columns, {at_edge} at the band edge) in {d}")
+        result.append((mean, error, count, at_edge))
+    return result
+
+
 def mesh_dependency(args):
     """The same damage case on two meshes: type fractions within 0.1, the
     orientation histograms within an L1 distance, the extensional share and
-    the damage-zone widths within a relative tolerance."""
+    the along-fault damage-zone width within a relative tolerance that the
+    width's sampling error can resolve, with the width set by the physics,
+    not by the edge of the breakable band."""
     a, b = (statistics_rows(d)[-1] for d in args.dirs)
     for column in ("fracture_fraction_tensile", "fracture_fraction_shear", "fracture_fraction_mixed"):
         x, y = float(a[column]), float(b[column])
         check(abs(x - y) <= 0.1, f"{column}: {x:.3f} and {y:.3f} within 0.1")
-    widths = sorted(k for k in a if k.startswith("damage_zone_width_"))
-    for column in ["fracture_extensional_share"] + widths:
-        x, y = float(a[column]), float(b[column])
-        check(x > 0 and abs(x - y) <= args.rtol * max(x, y),
-              f"{column}: {x:.4g} and {y:.4g} within {100 * args.rtol:g} %")
-    # A width at the edge of the breakable band measures the band: it must
-    # end inside it (by --band-margin) to count as the physics' width.
-    check(len(widths) > 0, f"{len(widths)} damage-zone widths compared")
-    if args.band is not None:
-        edge = args.band - args.band_margin
-        for column in widths:
-            x, y = float(a[column]), float(b[column])
-            check(max(x, y) < edge, f"{column}: {x:.4g} and {y:.4g} end inside the breakable band "
-                  f"(below {edge:.4g} m: the band does not set them)")
+    x, y = float(a["fracture_extensional_share"]), float(b["fracture_extensional_share"])
+    check(x > 0 and abs(x - y) <= args.rtol * max(x, y),
+          f"fracture_extensional_share: {x:.4g} and {y:.4g} within {100 * args.rtol:g} %")
+    # The single-column widths (x = 5, 10, 20 R_0) are one sample each of a
+    # fluctuating envelope (the two tips of one run differ by factors 2-4):
+    # printed, judged through the along-fault width below.
+    for column in sorted(k for k in a if k.startswith("damage_zone_width_")):
+        print(f"figure: {column}: {float(a[column]):.4g} / {float(b[column]):.4g} m (one column, not judged)")
+    (wa, ea, na, edge_a), (wb, eb, nb, edge_b) = along_fault_widths(args)
+    combined = math.hypot(ea, eb)
+    tolerance = args.rtol * max(wa, wb)
+    print(f"figure: damage_zone_width_difference: {abs(wa - wb):.4f} R_0 (combined s.e. {combined:.4f}, "
+          f"tolerance {tolerance:.4f})")
+    check(na == nb and na > 0 and min(wa, wb) > 0, f"{na} and {nb} envelope columns compared, widths > 0")
+    check(abs(wa - wb) <= tolerance, f"along-fault damage-zone widths {wa:.3f} and {wb:.3f} R_0 within "
+          f"{100 * args.rtol:g} %")
+    check(combined < tolerance, f"their combined standard error {combined:.3f} R_0 resolves the tolerance "
+          f"{tolerance:.3f} R_0")
+    if args.band is not None:  # a width at the band's edge measures the band
+        for at_edge, count in ((edge_a, na), (edge_b, nb)):
+            check(at_edge <= args.max_at_edge * count,
+                  f"{at_edge} of {count} columns end within {args.band_margin:g} m of the breakable band's edge "
+                  f"(at most {100 * args.max_at_edge:g} %: the band does not set the width)")
     histograms = []
     for d in args.dirs:
         with open(os.path.join(d, "fracture_orientation.csv")) as f:
@@ -618,6 +653,8 @@ def main():
     parser.add_argument("--min-share", type=float, default=0.5)
     parser.add_argument("--band", type=float, help="half-width of the breakable band [m]")
     parser.add_argument("--band-margin", type=float, default=0.0, help="[m]")
+    parser.add_argument("--along", default="5:20", help="along-fault window A:B [R_0]")
+    parser.add_argument("--max-at-edge", type=float, default=0.15)
     parser.add_argument("--r0", type=float)
     parser.add_argument("--cs", type=float)
     parser.add_argument("--fracture-energy", type=float)
