@@ -358,31 +358,23 @@ fracas_check(damage/mode-two-plate damage/mode-two-plate-run ${CHECK} damage-pla
   --fracture-energy 1e4 --sigma 20e6 --fs 0.6 --fd 0.2 --dc 1e-3 output-mode-two)
 
 # The 2 km, S = 1.0 case study at low resolution (h = 0.1 R_0, 35 R_0 / c_s,
-# damping 0.1 and vertex jitter 0.25 as in the case study; ~2 min on 2 ranks
-# each): with damage the fractures are on the extensional side (measured
-# share 1.00; bound 0.8), its twin with the cohesion raised to 1e12 Pa
+# damping 0.3, the 4 R_0 band, the Delaunay mesh and vertex jitter 0.25 as in
+# the case study; ~4-5 min each on 2 ranks): with damage the fractures are on the extensional side (measured
+# share 1.000; bound 0.8), its twin with the cohesion raised to 1e12 Pa
 # activates none, and the damage run is slower over 10-20 R_0 on both sides
-# (measured with the penalty bulk coupling of the case study: 0.853 / 0.862
-# against 0.891 / 0.889 c_s).
+# (measured 0.870 / 0.846 against 0.897 / 0.898 c_s).
 set(LOW_RESOLUTION ${DAMAGE}/low-resolution-2km.prm)
 fracas_run(damage/low-resolution-2km-run output-low-resolution-2km ${MPI2} ${FRACAS} ${LOW_RESOLUTION}
+  --set "Postprocessors/List of postprocessors=fault, fractures, fracture statistics"
   --output output-low-resolution-2km)
 fracas_run(damage/low-resolution-2km-twin-run output-low-resolution-2km-twin ${MPI2} ${FRACAS} ${LOW_RESOLUTION}
   --set "Interfaces/cohesive/Tensile strength=1e12" --set "Interfaces/cohesive/Shear strength=1e12"
-  --set "Postprocessors/List of postprocessors=fault, fracture statistics"
+  --set "Postprocessors/List of postprocessors=fault, fractures, fracture statistics"
   --output output-low-resolution-2km-twin)
 set_tests_properties(damage/low-resolution-2km-run damage/low-resolution-2km-twin-run PROPERTIES PROCESSORS 2)
 fracas_check(damage/low-resolution-2km "damage/low-resolution-2km-run;damage/low-resolution-2km-twin-run"
   ${CHECK} damage-case --min-share 0.8 --over 10:20 --r0 1193.8 --cs 3333.33
   output-low-resolution-2km output-low-resolution-2km-twin)
-# The energy budget of the same runs (V_0 = S_0, 56 x 10 R_0): it closes
-# (measured 3.2e-6 relative with damage, 4.1e-6 without; bound 1 %); the
-# damage run dissipates off the fault (E_G^off / E_G^on = 0.069), its pure-mode
-# broken fractures G x length (tensile +0.96 %, 32 fractures; shear +0.058 %,
-# 2549; bound 2 %), the mixed-mode ones at least G (1.00-1.38 G, 1.135 G in
-# all: the law's D = sqrt(D_I^2 + D_II^2)); the twin exactly nothing.
-fracas_check(damage/low-resolution-2km-energy-budget damage/low-resolution-2km-run ${BUDGET}
-  output-low-resolution-2km --max-rel-residual 0.01 --positive EG_off,EH_off --cohesive 1e4,1e4)
 # Mesh dependency: the same case on a second Delaunay mesh (fault element
 # size 0.095 R_0, 5 % apart: another topology): type fractions within 0.1,
 # orientation histograms within an L1 distance of 0.15, extensional share and
@@ -415,11 +407,22 @@ fracas_test(damage/damage-zone-width-script ${Python3_EXECUTABLE}
 fracas_run(damage/band-limited-run output-band-limited ${MPI2} ${FRACAS} ${LOW_RESOLUTION}
   --set "Time/End time=28*R0/cs" --set "Mesh/Rectangle/Band half-width=1"
   --set "Interfaces/Breakable region=abs(y) < 1*R0 & abs(x) < 28*R0"
-  --set "Postprocessors/List of postprocessors=fractures, fracture statistics" --output output-band-limited)
+  --output output-band-limited)
 set_tests_properties(damage/band-limited-run PROPERTIES PROCESSORS 2)
 fracas_check(damage/mesh-dependency-fails-at-band-edge damage/band-limited-run ${CHECK} expect-failure
   --pattern "columns end within .* of the breakable band's edge" --
   ${MESH_DEPENDENCY} --along 3:12 --band 1193.8 --band-margin 119.4 output-band-limited output-band-limited)
+
+# The energy budget of the band-limited run (V_0 = S_0, 56 x 10 R_0; the
+# accounting costs 1.7 x, so it runs on the cheaper run): it closes
+# (measured 1.0e-7 relative; bound 1 %); it dissipates off the fault
+# (E_G^off / E_G^on = 0.020), its pure-mode broken fractures G x length
+# (tensile +0.87 %, 28 fractures; shear +0.040 %, 504; bound 2 %), the mixed-mode ones at least G
+# (1.00-1.37 G, 1.145 G in all: the law's D = sqrt(D_I^2 + D_II^2)). (The twin's budget, exactly
+# nothing off the fault, is no longer checked: it doubled the twin's cost;
+# the TPV3 budget checks E_G^off = E_H^off = 0 without breakable interfaces.)
+fracas_check(damage/band-limited-energy-budget damage/band-limited-run ${BUDGET}
+  output-band-limited --max-rel-residual 0.01 --positive EG_off,EH_off --cohesive 1e4,1e4)
 
 # Hard cases stay finite (each ~10 s): the low-resolution case at h = 0.2 R_0
 # (breakable band 2 R_0) over 20 R_0 / c_s with S = 1.5 and 2.0 and a step nucleation patch (the

@@ -691,6 +691,8 @@ def main():
         modes[args.mode]()
     except FileNotFoundError as error:  # an output the check needs is missing: a failed check
         check(False, f"missing file {error.filename}")
+    except KeyError as error:  # a column the check needs is missing (its postprocessor was off)
+        check(False, f"missing column {error}")
     print(f"{len(failures)} check(s) failed" if failures else "all checks passed")
     sys.exit(1 if failures else 0)
 
