@@ -38,7 +38,7 @@ def at_time(rows, t):
 
 STACK = [("ER", "E_R radiated"), ("EK", "E_K kinetic"), ("EG_on", "E_G^on"), ("EG_off", "E_G^off"),
          ("EH_on", "E_H on the fault"), ("EH_off", "E_H off the fault"), ("E_viscous", "damping"),
-         ("E_springs", "springs")]
+         ("E_springs", "springs"), ("E_dashpot", "interface dashpots")]
 
 
 def plot(table, rows, r0, path):
@@ -54,7 +54,7 @@ def plot(table, rows, r0, path):
     fig, (a, b) = plt.subplots(1, 2, figsize=(13, 4.2), gridspec_kw={"width_ratios": [1.3, 1]})
     bottom = [0.0] * len(used)
     for key, label in STACK:
-        share = [r[key] / e for r, e in zip(used, released)]
+        share = [r.get(key, 0.0) / e for r, e in zip(used, released)]
         a.fill_between(length, bottom, [x + y for x, y in zip(bottom, share)], label=label, step=None)
         bottom = [x + y for x, y in zip(bottom, share)]
     a.plot(length, bottom, "k-", lw=0.8, label="sum (1 = balance)")

@@ -113,7 +113,9 @@ namespace fracas
 
     op       = std::make_unique<core::ElasticOperator>(offline,
                                                  material,
-                                                 damping.fractions(offline));
+                                                 damping.fractions(offline),
+                                                 damping.kelvin_voigt_fractions(
+                                                   offline));
     boundary = std::make_unique<core::BoundaryConditions>(
       offline,
       material,
@@ -136,7 +138,8 @@ namespace fracas
           << " s (stable bound " << s.stable_dt
           << " s; omega_max^2 <= " << s.element_bound << " cells + "
           << s.coupling_bound << " couplings 1/s^2, damping ratio "
-          << s.damping_ratio << "), "
+          << s.damping_ratio << " from " << s.cell_damping_rate << " cells + "
+          << s.dashpot_damping_rate << " dashpots 1/s), "
           << std::ceil(time_parameters.end_time / s.dt - 1e-6) << " steps to "
           << time_parameters.end_time << " s\n";
 

@@ -357,6 +357,21 @@ fracas_run(damage/mode-two-plate-run output-mode-two ${FRACAS} ${DAMAGE}/mode-tw
 fracas_check(damage/mode-two-plate damage/mode-two-plate-run ${CHECK} damage-plate --plate-mode two
   --fracture-energy 1e4 --sigma 20e6 --fs 0.6 --fd 0.2 --dc 1e-3 output-mode-two)
 
+# Rate-limited cohesion (Interfaces/cohesive/Damage delay = tau_c = 2 ms):
+# the mode I plate's points, read at every output (0.5 ms) from the
+# fractures VTU series, never damage faster than (1 - D) / tau_c allows
+# (measured: worst excess 4.9e-8 of 1 - D, 1736 point-output pairs, D up to
+# 0.9996); the paper's instantaneous law on the same plate breaks points in
+# one output and must fail the same check.
+set(RATE_LIMIT ${Python3_EXECUTABLE} ${DAMAGE}/rate_limit_check.py)
+fracas_run(damage/rate-limited-plate-run output-rate-limited ${FRACAS} ${DAMAGE}/mode-one-plate.prm
+  --set "Interfaces/cohesive/Damage delay=0.002" --set "Output/Interval=0.0005" --output output-rate-limited)
+fracas_check(damage/rate-limited-plate damage/rate-limited-plate-run ${RATE_LIMIT} output-rate-limited --tau 0.002)
+fracas_run(damage/instantaneous-plate-run output-instantaneous ${FRACAS} ${DAMAGE}/mode-one-plate.prm
+  --set "Output/Interval=0.0005" --output output-instantaneous)
+fracas_check(damage/instantaneous-plate-fails-rate-limit damage/instantaneous-plate-run ${CHECK} expect-failure
+  --pattern "D grew faster than" -- ${RATE_LIMIT} output-instantaneous --tau 0.002)
+
 # The 2 km, S = 1.0 case study at low resolution (h = 0.1 R_0, 35 R_0 / c_s,
 # damping 0.3, the 4 R_0 band, the Delaunay mesh and vertex jitter 0.25 as in
 # the case study; ~4-5 min each on 2 ranks): with damage the fractures are on the extensional side (measured
@@ -474,6 +489,23 @@ budget_effect(absorbing "--positive;E_absorbed" --set "Boundary conditions/Left=
 budget_effect(point-source "--positive;ER,E_source" ${INNER_S0} --set "Sources/Point force/Enable=true"
   --set "Sources/Point force/x=-300" --set "Sources/Point force/y=200" --set "Sources/Point force/Fx=1e9"
   --set "Sources/Point force/Fy=1e9" --set "Sources/Point force/Peak frequency=4" --set "Sources/Point force/Delay=0.3")
+# The interface dashpot (Interfaces/Dashpot fraction = 3) on the glue, and on
+# intact breakable points (a band of the box breakable at strengths it never
+# reaches): E_dashpot > 0, and the balance closes with it (measured 1.7e-6;
+# the breakable points give the glue's numbers to 1e-15).
+budget_effect(dashpot "--positive;ER,E_dashpot" ${INNER_S0} --set "Interfaces/Dashpot fraction=3")
+# SEM2DPACK's Kelvin-Voigt damping (tau = 0.2 of the cells' stable step, in
+# a band): its dissipation is E_viscous, and the balance closes with it.
+budget_effect(kelvin-voigt "--positive;ER,E_viscous" ${INNER_S0}
+  --set "Damping/Kelvin-Voigt time=if(abs(y) < 400, 0.2, 0)")
+budget_effect(dashpot-breakable "--positive;ER,E_dashpot" ${INNER_S0} --set "Interfaces/Dashpot fraction=3"
+  --set "Interfaces/Breakable law=cohesive" --set "Interfaces/Breakable region=abs(y) < 300"
+  --set "Interfaces/cohesive/Shear strength=1e9" --set "Interfaces/cohesive/Static friction=0.6"
+  --set "Interfaces/cohesive/Dynamic friction=0.2" --set "Interfaces/cohesive/Critical slip distance=1e-3")
+fracas_check(energy/fails-without-dashpot-term energy/dashpot-run ${CHECK} expect-failure
+  --pattern "relative residual at t = .* \\(bound" -- ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/perturb_output.py output-energy-dashpot perturbed-dashpot
+  scale-column energy.csv:E_dashpot 0 --next ${BUDGET} perturbed-dashpot --max-rel-residual 1e-4)
 # The check fails when a term is missing or has the wrong sign.
 fracas_check(energy/fails-without-viscous-term energy/damping-run ${CHECK} expect-failure
   --pattern "relative residual at t = .* \\(bound" -- ${Python3_EXECUTABLE}
@@ -514,3 +546,39 @@ fracas_run(energy/tpv3-s0-across-fault-run output-energy-tpv3-crossing ${FRACAS}
   --output output-energy-tpv3-crossing)
 fracas_check(energy/tpv3-s0-across-fault energy/tpv3-s0-across-fault-run ${BUDGET} output-energy-tpv3-crossing
   --max-rel-residual 1e-4 --positive ER,EG_on,EH_on)
+
+# --- interface damping (Interfaces/Dashpot fraction) ----------------------------
+# One interface between two triangles, its spring mode (period measured from
+# the undamped run's jump, 3.33 ms, 61 samples): at beta = 3 its amplitude
+# after 5 periods is below 1 % of the undamped run's first-period amplitude
+# (measured 9.3e-4; beta = 1: 0.11, 2: 0.012); undamped it stays (1.03) and
+# the same check must fail. A plane S wave packet at 10 cells per wavelength
+# keeps its amplitude within 1 % of the undamped run's after 20 wavelengths
+# (measured -0.35 %); Munjiza's bulk damping at 0.1 eta_crit loses 98 % and
+# must fail the same check.
+set(INTERFACES ${CMAKE_CURRENT_SOURCE_DIR}/interfaces)
+set(DASHPOT_CHECK ${Python3_EXECUTABLE} ${INTERFACES}/dashpot_check.py)
+set(SPRING_MODE ${FRACAS} ${INTERFACES}/spring-mode.prm --set "Mesh/File name=${INTERFACES}/two-cells.msh"
+  --set "Time/CFL number=0.05" --set "Time/End time=0.04")
+fracas_run(interfaces/spring-mode-undamped-run output-spring-mode-0 ${SPRING_MODE} --output output-spring-mode-0)
+fracas_run(interfaces/spring-mode-damped-run output-spring-mode-3 ${SPRING_MODE}
+  --set "Interfaces/Dashpot fraction=3" --output output-spring-mode-3)
+fracas_check(interfaces/dashpot-damps-spring-mode
+  "interfaces/spring-mode-undamped-run;interfaces/spring-mode-damped-run"
+  ${DASHPOT_CHECK} spring-mode output-spring-mode-3 --reference output-spring-mode-0 --periods 5 --max-ratio 0.01)
+fracas_check(interfaces/undamped-spring-mode-fails interfaces/spring-mode-undamped-run ${CHECK} expect-failure
+  --pattern "spring mode's amplitude after .* periods" --
+  ${DASHPOT_CHECK} spring-mode output-spring-mode-0 --reference output-spring-mode-0 --periods 5 --max-ratio 0.01)
+set(PLANE_S_LONG ${FRACAS} ${INTERFACES}/plane-s-20-wavelengths.prm)
+fracas_run(interfaces/plane-s-undamped-run output-plane-s-long-0 ${PLANE_S_LONG} --output output-plane-s-long-0)
+fracas_run(interfaces/plane-s-dashpot-run output-plane-s-long-3 ${PLANE_S_LONG}
+  --set "Interfaces/Dashpot fraction=3" --output output-plane-s-long-3)
+fracas_run(interfaces/plane-s-bulk-damped-run output-plane-s-long-bulk ${PLANE_S_LONG}
+  --set "Damping/Viscous fraction=0.1" --output output-plane-s-long-bulk)
+fracas_check(interfaces/dashpot-spares-plane-s-wave
+  "interfaces/plane-s-undamped-run;interfaces/plane-s-dashpot-run"
+  ${DASHPOT_CHECK} plane-wave output-plane-s-long-3 --reference output-plane-s-long-0 --station 0 --max-loss 0.01)
+fracas_check(interfaces/bulk-damping-fails-plane-s-wave
+  "interfaces/plane-s-undamped-run;interfaces/plane-s-bulk-damped-run" ${CHECK} expect-failure
+  --pattern "peak .u_y. within 1 %" --
+  ${DASHPOT_CHECK} plane-wave output-plane-s-long-bulk --reference output-plane-s-long-0 --station 0 --max-loss 0.01)

@@ -32,7 +32,7 @@ import os
 import sys
 
 TERMS = ["dW", "EK", "ER", "ES0", "EG_on", "EG_off", "EH_on", "EH_off", "E_viscous", "E_springs",
-         "E_absorbed", "E_source", "E_nucleation", "L", "residual", "rel_residual"]
+         "E_dashpot", "E_absorbed", "E_source", "E_nucleation", "L", "residual", "rel_residual"]
 failures = []
 
 
@@ -57,7 +57,8 @@ def read_rows(directory):
     return rows
 
 
-LEFT = ["ER", "EK", "EG_on", "EG_off", "EH_on", "EH_off", "E_viscous", "E_springs", "E_absorbed"]
+LEFT = ["ER", "EK", "EG_on", "EG_off", "EH_on", "EH_off", "E_viscous", "E_springs", "E_dashpot",
+        "E_absorbed"]
 
 
 def recomputed_residual(r):

@@ -7,25 +7,65 @@
 
 namespace fracas::core
 {
-  ElasticOperator::ElasticOperator(const OfflineData         &data,
-                                   const Material            &material,
-                                   const std::vector<double> &damping_fraction)
+  namespace
+  {
+    bool
+    any_positive(const std::vector<double> &values)
+    {
+      return std::any_of(values.begin(), values.end(), [](double x) {
+        return x > 0;
+      });
+    }
+  } // namespace
+
+  ElasticOperator::ElasticOperator(
+    const OfflineData         &data,
+    const Material            &material,
+    const std::vector<double> &damping_fraction,
+    const std::vector<double> &kelvin_voigt_fraction)
     : data(data)
     , density(material.density)
     , lambda(material.lambda())
     , mu(material.mu())
   {
-    const bool damped = std::any_of(damping_fraction.begin(),
-                                    damping_fraction.end(),
-                                    [](double x) { return x > 0; });
-    if (damped)
+    if (any_positive(damping_fraction))
       {
         // Munjiza: eta_crit = 2 h sqrt(E rho), h the cell size.
         const double root =
           std::sqrt(material.youngs_modulus() * material.density);
-        viscosity.resize(data.cells.n_owned);
+        munjiza.resize(data.cells.n_owned);
         for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
-          viscosity[c] = damping_fraction[c] * 2 * data.cells.size[c] * root;
+          munjiza[c] = damping_fraction[c] * 2 * data.cells.size[c] * root;
+      }
+    if (any_positive(kelvin_voigt_fraction))
+      kelvin_voigt = kelvin_voigt_fraction;
+    combine_viscosities();
+  }
+
+  void
+  ElasticOperator::set_kelvin_voigt_unit(const double cell_time_step)
+  {
+    kelvin_voigt_unit = cell_time_step;
+    combine_viscosities();
+  }
+
+  void
+  ElasticOperator::combine_viscosities()
+  {
+    viscosity_lambda.clear();
+    viscosity_mu.clear();
+    if (munjiza.empty() && kelvin_voigt.empty())
+      return;
+    viscosity_lambda.assign(data.cells.n_owned, 0.0);
+    viscosity_mu.assign(data.cells.n_owned, 0.0);
+    for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
+      {
+        // Munjiza's eta sym(grad v) is eta_mu = eta / 2; tau C is tau lambda,
+        // tau mu.
+        const double tau =
+          kelvin_voigt.empty() ? 0.0 : kelvin_voigt[c] * kelvin_voigt_unit;
+        viscosity_lambda[c] = tau * lambda;
+        viscosity_mu[c] = (munjiza.empty() ? 0.0 : 0.5 * munjiza[c]) + tau * mu;
       }
   }
 
@@ -86,18 +126,18 @@ namespace fracas::core
             // gammadot_xy / 2).
             double rate[3];
             triangle_strain(gx, gy, vc, rate);
-            const double eta = viscosity[c];
-            s[0] += eta * rate[0];
-            s[1] += eta * rate[1];
-            s[2] += 0.5 * eta * rate[2];
+            const double volumetric = viscosity_lambda[c] * (rate[0] + rate[1]);
+            const double eta        = viscosity_mu[c];
+            const double sv[3]      = {volumetric + 2 * eta * rate[0],
+                                       volumetric + 2 * eta * rate[1],
+                                       eta * rate[2]};
+            for (unsigned int k = 0; k < 3; ++k)
+              s[k] += sv[k];
             if constexpr (account)
-              {
-                const double d = 0.5 * dt * area[c] * eta *
-                                 ((rate_old[0] + rate[0]) * rate[0] +
-                                  (rate_old[1] + rate[1]) * rate[1] +
-                                  0.5 * (rate_old[2] + rate[2]) * rate[2]);
-                dissipation[c] += d;
-              }
+              dissipation[c] += 0.5 * dt * area[c] *
+                                ((rate_old[0] + rate[0]) * sv[0] +
+                                 (rate_old[1] + rate[1]) * sv[1] +
+                                 (rate_old[2] + rate[2]) * sv[2]);
           }
         const double a = area[c];
         for (unsigned int i = 0; i < 3; ++i)
@@ -240,12 +280,17 @@ namespace fracas::core
   ElasticOperator::max_damping_rate() const
   {
     double rate = 0;
-    for (std::uint32_t c = 0; c < viscosity.size(); ++c)
+    for (std::uint32_t c = 0; c < viscosity_mu.size(); ++c)
       {
-        const double  eta     = viscosity[c];
-        const double  L[3][3] = {{std::sqrt(eta), 0, 0},
-                                 {0, std::sqrt(eta), 0},
-                                 {0, 0, std::sqrt(0.5 * eta)}};
+        // Cholesky factor of the viscous D (Voigt, engineering shear):
+        // [[l + 2m, l, 0], [l, l + 2m, 0], [0, 0, m]].
+        const double l = viscosity_lambda[c], m = viscosity_mu[c];
+        if (l + 2 * m <= 0)
+          continue;
+        const double  l00 = std::sqrt(l + 2 * m), l10 = l / l00;
+        const double  L[3][3] = {{l00, 0, 0},
+                                 {l10, std::sqrt(l + 2 * m - l10 * l10), 0},
+                                 {0, 0, std::sqrt(m)}};
         const double *gx      = &data.cells.gradient[6 * std::size_t(c)];
         rate = std::max(rate, element_eigenvalue(gx, gx + 3, L, density));
       }

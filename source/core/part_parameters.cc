@@ -123,6 +123,18 @@ namespace fracas::core
       "initial-stress model's constants, e.g. R0), e.g. `0.1' everywhere or `abs(y) < 150 ? 0.1 : 0' "
       "for one element row along the fault; viscous stress eta * sym(grad v). "
       "0 everywhere: none (and no cost).");
+    prm.declare_entry(
+      "Kelvin-Voigt time",
+      "0",
+      Patterns::Anything(),
+      "SEM2DPACK's Kelvin-Voigt damping, viscous stress tau C : sym(grad v), "
+      "with tau in units of the cells' stable step dt_cells = 2 / "
+      "sqrt(max eigenvalue of the cells' M^-1 K) (the step the waves alone "
+      "allow; the interface springs do not enter it) [-], a muparser "
+      "expression of the cell centroid x, y [m] (with the constants, e.g. R0), "
+      "e.g. `abs(y) < 0.2*R0 ? 0.2 : 0' for two element rows along a fault "
+      "at h = 0.1 R_0 (SEM2DPACK: 0.1-0.3 in one or two rows). Adds to the "
+      "Viscous fraction's damping; 0 everywhere: none (and no cost).");
     prm.leave_subsection();
   }
 
@@ -130,30 +142,55 @@ namespace fracas::core
   DampingParameters::parse(ParameterHandler &prm, const Constants &named)
   {
     prm.enter_subsection("Damping");
-    expression = prm.get("Viscous fraction");
+    expression              = prm.get("Viscous fraction");
+    kelvin_voigt_expression = prm.get("Kelvin-Voigt time");
     prm.leave_subsection();
     constants = named;
     (void)parse_expression("Damping/Viscous fraction", expression, constants);
+    (void)parse_expression("Damping/Kelvin-Voigt time",
+                           kelvin_voigt_expression,
+                           constants);
   }
+
+  namespace
+  {
+    /// An expression of the centroid at each owned cell, in [0, 10].
+    std::vector<double>
+    cell_values(const OfflineData &data,
+                const std::string &parameter,
+                const std::string &expression,
+                const Constants   &constants)
+    {
+      const auto f = parse_expression(parameter, expression, constants);
+      std::vector<double> result(data.cells.n_owned);
+      for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
+        {
+          const double *xc = &data.cells.coordinates[6 * std::size_t(c)];
+          const double  x  = (xc[0] + xc[2] + xc[4]) / 3,
+                       y   = (xc[1] + xc[3] + xc[5]) / 3;
+          result[c]        = f->value(Point<2>(x, y));
+          require(result[c] >= 0 && result[c] <= 10,
+                  parameter + " = <" + expression + "> is " +
+                    format_number(result[c]) + " at (" + format_number(x) +
+                    ", " + format_number(y) + ") m: must lie in [0, 10].");
+        }
+      return result;
+    }
+  } // namespace
 
   std::vector<double>
   DampingParameters::fractions(const OfflineData &data) const
   {
-    const auto f =
-      parse_expression("Damping/Viscous fraction", expression, constants);
-    std::vector<double> result(data.cells.n_owned);
-    for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
-      {
-        const double *xc = &data.cells.coordinates[6 * std::size_t(c)];
-        const double  x  = (xc[0] + xc[2] + xc[4]) / 3,
-                     y   = (xc[1] + xc[3] + xc[5]) / 3;
-        result[c]        = f->value(Point<2>(x, y));
-        require(result[c] >= 0 && result[c] <= 10,
-                "Damping/Viscous fraction = <" + expression + "> is " +
-                  format_number(result[c]) + " at (" + format_number(x) + ", " +
-                  format_number(y) + ") m: must lie in [0, 10].");
-      }
-    return result;
+    return cell_values(data, "Damping/Viscous fraction", expression, constants);
+  }
+
+  std::vector<double>
+  DampingParameters::kelvin_voigt_fractions(const OfflineData &data) const
+  {
+    return cell_values(data,
+                       "Damping/Kelvin-Voigt time",
+                       kelvin_voigt_expression,
+                       constants);
   }
 
   // ------------------------------------------------------------------ Sources
@@ -211,11 +248,12 @@ namespace fracas::core
   TimeSection::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Time");
-    prm.declare_entry("End time",
-                      "1",
-                      Patterns::Anything(),
-                      "Simulated time [s], an expression that may use the constants of the "
-                      "initial-stress model and cs, cp of the material (e.g. `50*R0/cs').");
+    prm.declare_entry(
+      "End time",
+      "1",
+      Patterns::Anything(),
+      "Simulated time [s], an expression that may use the constants of the "
+      "initial-stress model and cs, cp of the material (e.g. `50*R0/cs').");
     prm.declare_entry("CFL number",
                       "0.9",
                       Patterns::Double(1e-6, 1),
@@ -239,9 +277,11 @@ namespace fracas::core
   {
     TimeParameters t;
     prm.enter_subsection("Time");
-    t.end_time = evaluate_expression("Time/End time", prm.get("End time"), constants);
+    t.end_time =
+      evaluate_expression("Time/End time", prm.get("End time"), constants);
     require(t.end_time >= 0,
-            "Time/End time = " + format_number(t.end_time) + " s: must be >= 0.");
+            "Time/End time = " + format_number(t.end_time) +
+              " s: must be >= 0.");
     t.cfl_number     = prm.get_double("CFL number");
     t.user_time_step = prm.get_double("Time step");
     t.max_steps      = prm.get_integer("Maximum number of steps");

@@ -8,7 +8,7 @@
 namespace fracas::core
 {
   TimeIntegrator::TimeIntegrator(const OfflineData        &data,
-                                 const ElasticOperator    &op,
+                                 ElasticOperator          &op,
                                  const Couplings          &couplings,
                                  const BoundaryConditions &boundary,
                                  const PointSource        &source,
@@ -70,13 +70,29 @@ namespace fracas::core
                         row_sums.begin() +
                           dofs_per_cell * std::size_t(data.cells.n_owned));
     const double element_bound = op.max_element_eigenvalue();
+    if (op.has_kelvin_voigt())
+      op.set_kelvin_voigt_unit(2 /
+                               std::sqrt(max_over_ranks(element_bound, comm)));
     const double omega =
       std::sqrt(max_over_ranks(element_bound + coupling_bound, comm));
-    const double xi = max_over_ranks(op.max_damping_rate(), comm) / (2 * omega);
-    stable.stable_dt      = 2.0 / omega * (std::sqrt(1 + xi * xi) - xi);
-    stable.element_bound  = max_over_ranks(element_bound, comm);
-    stable.coupling_bound = max_over_ranks(coupling_bound, comm);
-    stable.damping_ratio  = xi;
+    // Weyl: the largest eigenvalue of M^-1 (C_cells + C_dashpots) is at most
+    // the sum of the two bounds.
+    std::fill(row_sums.begin(), row_sums.end(), 0.0);
+    couplings.add_damping_row_sums(mass, row_sums);
+    const double dashpot_rate =
+      max_over_ranks(*std::max_element(row_sums.begin(),
+                                       row_sums.begin() +
+                                         dofs_per_cell *
+                                           std::size_t(data.cells.n_owned)),
+                     comm);
+    const double cell_rate      = max_over_ranks(op.max_damping_rate(), comm);
+    const double xi             = (cell_rate + dashpot_rate) / (2 * omega);
+    stable.cell_damping_rate    = cell_rate;
+    stable.dashpot_damping_rate = dashpot_rate;
+    stable.stable_dt            = 2.0 / omega * (std::sqrt(1 + xi * xi) - xi);
+    stable.element_bound        = max_over_ranks(element_bound, comm);
+    stable.coupling_bound       = max_over_ranks(coupling_bound, comm);
+    stable.damping_ratio        = xi;
     if (time_parameters.user_time_step > 0)
       {
         if (!(time_parameters.user_time_step <= stable.stable_dt))

@@ -57,6 +57,15 @@ namespace fracas::interfaces
       entry("Critical slip distance",
             "Dcoff",
             "D_c^off of the friction [m]" + expression);
+      entry("Damage delay",
+            "0",
+            "tau_c of the rate-limited cohesion [s]: the damage in the "
+            "tractions grows no faster than (D_static - D) / tau_c, D_static "
+            "the law's damage of the current opening and slip (a delay-damage "
+            "regularization: a break spreads over a few tau_c instead of one "
+            "step, and the fracture energy grows with the loading rate); 0: "
+            "the damage follows the kinematics at once (the paper's law)" +
+              expression + " E.g. 0.01*R0/cs.");
       prm.declare_entry(
         "Elastic loading factor",
         "100",
@@ -68,15 +77,16 @@ namespace fracas::interfaces
     void
     parse_parameters(dealii::ParameterHandler &prm) override
     {
-      const std::string path     = "Interfaces/cohesive/";
-      const char       *names[7] = {"Tensile strength",
-                                    "Shear strength",
-                                    "Mode I fracture energy",
-                                    "Mode II fracture energy",
-                                    "Static friction",
-                                    "Dynamic friction",
-                                    "Critical slip distance"};
-      for (unsigned int k = 0; k < 7; ++k)
+      const std::string path                = "Interfaces/cohesive/";
+      const char       *names[n_parameters] = {"Tensile strength",
+                                               "Shear strength",
+                                               "Mode I fracture energy",
+                                               "Mode II fracture energy",
+                                               "Static friction",
+                                               "Dynamic friction",
+                                               "Critical slip distance",
+                                               "Damage delay"};
+      for (unsigned int k = 0; k < n_parameters; ++k)
         {
           expressions[k]     = prm.get(names[k]);
           parameter_names[k] = path + names[k];
@@ -90,11 +100,15 @@ namespace fracas::interfaces
     {
       if (!accounting)
         return {};
-      return {{"breakable_work", reported_integral(frame.dissipated)},
-              {"breakable_mode_one", reported_integral(mode_one)},
-              {"breakable_mode_two", reported_integral(mode_two)},
-              {"breakable_frictional_work", reported_integral(friction_work)},
-              {"breakable_heat", reported_integral(heat)}};
+      std::vector<EnergyTerm> terms = {
+        {"breakable_work", reported_integral(frame.dissipated)},
+        {"breakable_mode_one", reported_integral(mode_one)},
+        {"breakable_mode_two", reported_integral(mode_two)},
+        {"breakable_frictional_work", reported_integral(friction_work)},
+        {"breakable_heat", reported_integral(heat)}};
+      if (!dashpot_work.empty())
+        terms.push_back({"breakable_dashpot", reported_integral(dashpot_work)});
+      return terms;
     }
 
     void
@@ -104,6 +118,11 @@ namespace fracas::interfaces
       const std::size_t n = on ? points->n() : 0;
       for (auto *v : {&mode_one, &mode_two, &friction_work, &heat})
         v->assign(n, 0.0);
+      const bool damped = on && !dashpot_jump.empty();
+      dashpot_traction.assign(damped ? 2 * n : 0, 0.0);
+      dashpot_work.assign(damped ? n : 0, 0.0);
+      if (damped)
+        add_field("dashpot_work", &dashpot_work);
       if (on)
         {
           add_field("mode_one_work", &mode_one);
@@ -137,12 +156,19 @@ namespace fracas::interfaces
                       &slip_out})
         v->assign(n, 0.0);
       activation.assign(n, std::numeric_limits<double>::quiet_NaN());
+      dashpot_jump.assign(dashpot[0] > 0 || dashpot[1] > 0 ? 2 * n : 0, 0.0);
       stiffness.resize(setup.batch.size());
       const double youngs = setup.material.youngs_modulus();
       for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
         stiffness[i - setup.batch.begin] =
           loading_factor * youngs / setup.data->interfaces.size[i];
       evaluate_parameters();
+      delayed = std::any_of(per_point.begin(),
+                            per_point.end(),
+                            [](const laws::CohesiveParameters &c) {
+                              return c.damage_delay > 0;
+                            });
+      largest_opening.assign(delayed ? n : 0, 0.0);
       add_field("damage", &damage);
       add_field("damage_type", &damage_type);
       add_field("activation_time", &activation);
@@ -172,10 +198,27 @@ namespace fracas::interfaces
           const double      opening,
           const double      slip)
     {
+      PointTraction t = cohesion<energy>(p, b, opening, slip);
+      if (!dashpot_jump.empty())
+        add_dashpot<energy>(p, opening, slip, t);
+      return t;
+    }
+
+  private:
+    /// The cohesive law's traction at point p.
+    template <bool energy>
+    PointTraction
+    cohesion(const std::size_t p,
+             const std::size_t b,
+             const double      opening,
+             const double      slip)
+    {
       const double k = stiffness[b];
       // Fast path: an intact point (D = 0 means no plastic slip and no
-      // weakening yet) in compression that sticks changes no state.
-      if (damage[p] == 0)
+      // weakening yet; with the delay D may lag a static damage) in
+      // compression that sticks changes no state.
+      if (damage[p] == 0 &&
+          (!delayed || (damage_one[p] == 0 && damage_two[p] == 0)))
         {
           const double normal = frame.sigma_n0[p] + k * opening;
           if (normal < 0)
@@ -190,7 +233,39 @@ namespace fracas::interfaces
       return general_point<energy>(p, k, opening, slip);
     }
 
-  private:
+    /**
+     * The interface dashpot (1 - D) Z [v] added to the traction, [v] =
+     * ([u]_n+1 - [u]_n) / dt in the edge frame (0 at the first evaluation);
+     * with accounting its work on the jump by the leapfrog identity, as the
+     * frame's: the budget's E_dashpot, taken out of the point's springs.
+     */
+    template <bool energy>
+    void
+    add_dashpot(const std::size_t p,
+                const double      opening,
+                const double      slip,
+                PointTraction    &t)
+    {
+      const double inv_dt     = frame.started ? 1.0 / time_step : 0.0;
+      const double dn         = opening - dashpot_jump[2 * p],
+                   ds         = slip - dashpot_jump[2 * p + 1];
+      dashpot_jump[2 * p]     = opening;
+      dashpot_jump[2 * p + 1] = slip;
+      const double intact     = 1 - damage[p];
+      const double tn         = intact * dashpot[0] * dn * inv_dt,
+                   ts         = intact * dashpot[1] * ds * inv_dt;
+      t.normal += tn;
+      t.shear += ts;
+      if constexpr (energy)
+        {
+          double *before = &dashpot_traction[2 * p];
+          dashpot_work[p] +=
+            0.5 * ((before[0] + tn) * dn + (before[1] + ts) * ds);
+          before[0] = tn;
+          before[1] = ts;
+        }
+    }
+
     /// Any point: the full law, its state updated.
     template <bool energy>
     PointTraction
@@ -207,13 +282,14 @@ namespace fracas::interfaces
                                 damage_two[p],
                                 damage[p],
                                 damage_type[p],
-                                false};
+                                false,
+                                delayed ? largest_opening[p] : 0.0};
       // The elastic jump from the stress-free state: the initial tractions
       // are carried by an initial elastic opening and slip.
-      const double total_opening = frame.sigma_n0[p] / k + opening,
-                   total_slip    = frame.tau0[p] / k + slip;
-      const laws::CohesiveTraction t =
-        laws::cohesive_point_traction(law, total_opening, total_slip, state);
+      const double total_opening     = frame.sigma_n0[p] / k + opening,
+                   total_slip        = frame.tau0[p] / k + slip;
+      const laws::CohesiveTraction t = laws::cohesive_point_traction(
+        law, total_opening, total_slip, time_step, state);
       if (state.damage > 0 && std::isnan(activation[p]))
         activation[p] = current_time;
       plastic_slip[p] = state.plastic_slip;
@@ -222,8 +298,10 @@ namespace fracas::interfaces
       damage_two[p]   = state.damage_two;
       damage[p]       = state.damage;
       damage_type[p]  = state.damage_type;
-      opening_out[p]  = opening;
-      slip_out[p]     = state.plastic_slip;
+      if (delayed)
+        largest_opening[p] = state.largest_opening;
+      opening_out[p] = opening;
+      slip_out[p]    = state.plastic_slip;
       if constexpr (energy)
         {
           mode_one[p] += t.mode_one;
@@ -234,13 +312,13 @@ namespace fracas::interfaces
       return {t.normal, t.shear};
     }
 
-    /// Evaluates the seven expressions at every point; keeps one set if they
-    /// do not vary.
+    /// Evaluates the expressions at every point; keeps one set if they do
+    /// not vary.
     void
     evaluate_parameters()
     {
-      std::array<std::unique_ptr<dealii::FunctionParser<2>>, 7> f;
-      for (unsigned int k = 0; k < 7; ++k)
+      std::array<std::unique_ptr<dealii::FunctionParser<2>>, n_parameters> f;
+      for (unsigned int k = 0; k < n_parameters; ++k)
         f[k] = parse_expression(parameter_names[k], expressions[k], constants);
       per_point.clear();
       bool uniform = true;
@@ -248,21 +326,24 @@ namespace fracas::interfaces
         {
           const dealii::Point<2>   x(points->x[p], points->y[p]);
           laws::CohesiveParameters c;
-          double                  *values[7] = {&c.tensile_strength,
-                                                &c.shear_strength,
-                                                &c.mode_one_energy,
-                                                &c.mode_two_energy,
-                                                &c.static_friction,
-                                                &c.dynamic_friction,
-                                                &c.critical_slip};
-          for (unsigned int k = 0; k < 7; ++k)
+          double                  *values[n_parameters] = {&c.tensile_strength,
+                                                           &c.shear_strength,
+                                                           &c.mode_one_energy,
+                                                           &c.mode_two_energy,
+                                                           &c.static_friction,
+                                                           &c.dynamic_friction,
+                                                           &c.critical_slip,
+                                                           &c.damage_delay};
+          for (unsigned int k = 0; k < n_parameters; ++k)
             {
               *values[k] = f[k]->value(x);
-              require(*values[k] > 0 || (k == 5 && *values[k] >= 0),
+              // f_d and tau_c may be 0.
+              const bool zero_allowed = k == 5 || k == 7;
+              require(*values[k] > 0 || (zero_allowed && *values[k] >= 0),
                       parameter_names[k] + " = <" + expressions[k] + "> is " +
                         format_number(*values[k]) + " at (" +
                         format_number(x[0]) + ", " + format_number(x[1]) +
-                        ") m: must be > 0.");
+                        ") m: must be " + (zero_allowed ? ">= 0." : "> 0."));
             }
           uniform =
             uniform && (per_point.empty() || same(c, per_point.front()));
@@ -281,7 +362,8 @@ namespace fracas::interfaces
              a.mode_two_energy == b.mode_two_energy &&
              a.static_friction == b.static_friction &&
              a.dynamic_friction == b.dynamic_friction &&
-             a.critical_slip == b.critical_slip;
+             a.critical_slip == b.critical_slip &&
+             a.damage_delay == b.damage_delay;
     }
 
     const laws::CohesiveParameters &
@@ -290,8 +372,9 @@ namespace fracas::interfaces
       return per_point.size() == 1 ? per_point.front() : per_point[p];
     }
 
-    std::array<std::string, 7> expressions, parameter_names;
-    double                     loading_factor = 100, current_time = 0;
+    static constexpr unsigned int         n_parameters = 8;
+    std::array<std::string, n_parameters> expressions, parameter_names;
+    double loading_factor = 100, current_time = 0;
     std::vector<laws::CohesiveParameters> per_point; ///< one if uniform
     std::vector<double>                   stiffness; ///< k per interface [Pa/m]
     // Per point, every step:
@@ -301,6 +384,12 @@ namespace fracas::interfaces
     std::vector<double> damage_type, activation;
     // Per point, with energy accounting only:
     std::vector<double> mode_one, mode_two, friction_work, heat;
+    // Per point, with the interface dashpot only: the last jump (opening,
+    // slip); with accounting, its last traction (2) and its work.
+    std::vector<double> dashpot_jump, dashpot_traction, dashpot_work;
+    // With the rate-limited cohesion only: the largest opening per point.
+    bool                delayed = false;
+    std::vector<double> largest_opening;
   };
 
   FRACAS_REGISTER_BREAKABLE_LAW(

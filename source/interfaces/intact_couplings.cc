@@ -7,6 +7,7 @@
 
 #include <fracas/core/constant_strain.h>
 #include <fracas/core/edge_quadrature.h>
+#include <fracas/interfaces/glue_dashpot.h>
 #include <fracas/interfaces/interface_law.h>
 #include <fracas/interfaces/springs.h>
 
@@ -48,6 +49,7 @@ namespace fracas::interfaces
         GlueLaw::initialize(s);
         quadrature = s.quadrature;
         k_length   = spring_constants(s, spring_factor);
+        dashpot.initialize(s);
       }
 
       void
@@ -63,6 +65,44 @@ namespace fracas::interfaces
                               p = 6 * std::size_t(plus[i]);
             kernel(i, u + m, u + p, force + m, force + p);
           }
+        dashpot.add_forces(input, force);
+      }
+
+      void
+      set_accounting(const bool on) override
+      {
+        GlueLaw::set_accounting(on);
+        dashpot.set_accounting(on);
+      }
+
+      void
+      add_damping_row_sums(const std::vector<double> &mass,
+                           std::vector<double>       &row_sums) const override
+      {
+        if (dashpot.active())
+          add_probed_row_sums(
+            *setup.data, setup.batch, mass, row_sums, dashpot.kernel());
+      }
+
+      double
+      dashpot_dissipation(const std::uint32_t i) const override
+      {
+        return dashpot.dissipation(i);
+      }
+
+      /// The dashpots' work on the cells (minus what they dissipated).
+      double
+      work_on_bulk() const override
+      {
+        return -dashpot.owned_dissipation();
+      }
+
+      std::vector<EnergyTerm>
+      energy_terms() const override
+      {
+        if (!accounting || !dashpot.active())
+          return {};
+        return {{"glue_dashpot", dashpot.owned_dissipation()}};
       }
 
       void
@@ -96,10 +136,21 @@ namespace fracas::interfaces
                 Derived::extra_bytes_per_interface);
       }
 
+      /// The traction change at point q, the dashpot's included (it is known
+      /// with accounting only: the energy budget's work through S_0).
+      void
+      add_dashpot_traction(const std::uint32_t i,
+                           const unsigned int  q,
+                           double              t[2]) const
+      {
+        dashpot.add_traction(i, q, t);
+      }
+
     protected:
       double               spring_factor = 1; ///< k h / E [-]
       core::EdgeQuadrature quadrature;
       std::vector<double>  k_length; ///< k L per interface of the batch [Pa]
+      GlueDashpot          dashpot;
 
     private:
       const Derived &
@@ -188,6 +239,7 @@ namespace fracas::interfaces
                       u + 6 * std::size_t(in.cell_minus[i]),
                       u + 6 * std::size_t(in.cell_plus[i]),
                       t);
+      add_dashpot_traction(i, q, t);
     }
   };
 
@@ -333,6 +385,7 @@ namespace fracas::interfaces
                             p = 6 * std::size_t(plus[i]);
           kernel(i, input.u + m, input.u + p, force + m, force + p);
         }
+      dashpot.add_forces(input, force);
       for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
         add_symmetry_forces(c,
                             &symmetry_sum[3 * std::size_t(c)],
@@ -440,6 +493,7 @@ namespace fracas::interfaces
                       spring);
       t[0] += spring[0];
       t[1] += spring[1];
+      add_dashpot_traction(i, q, t);
     }
 
   private:

@@ -82,6 +82,18 @@ namespace fracas::interfaces
         BreakableLawRegistry::documentation());
     BreakableLawRegistry::declare_parameters(prm);
     prm.declare_entry(
+      "Dashpot fraction",
+      "0",
+      Patterns::Double(0, 100),
+      "Interface damping beta [-]: a dashpot on the relative velocity [v] of "
+      "the glue's and the breakable law's points, traction (1 - D) Z [v] added "
+      "to the law's, Z = beta diag(rho c_p, rho c_s) / 2 (normal, shear; half "
+      "the upwind impedance is beta = 1). It damps the interface springs' own "
+      "modes, where [v] is large, and barely a resolved wave, whose [v] is the "
+      "spring's compliance times the stress rate; it lowers the stable step "
+      "(damping ratio) and dissipates the energy budget's E_dashpot. 0: none, "
+      "at no cost. Not on the fault's edges.");
+    prm.declare_entry(
       "Breakable region",
       "0",
       Patterns::Anything(),
@@ -104,6 +116,7 @@ namespace fracas::interfaces
     fault_name        = prm.get("Fault law");
     breakable_name    = prm.get("Breakable law");
     region_expression = prm.get("Breakable region");
+    dashpot_fraction  = prm.get_double("Dashpot fraction");
     const auto k      = [](core::InterfaceClass c) {
       return static_cast<unsigned>(c);
     };
@@ -171,8 +184,10 @@ namespace fracas::interfaces
                                    core::PointPlacement::gauss :
                                    placement);
           setup.initial_stress = initial_stress;
-          setup.batch          = {offline.interfaces.begin[k],
-                                  offline.interfaces.begin[k + 1]};
+          setup.dashpot_fraction =
+            c == core::InterfaceClass::fault ? 0.0 : dashpot_fraction;
+          setup.batch = {offline.interfaces.begin[k],
+                         offline.interfaces.begin[k + 1]};
           if (c != core::InterfaceClass::glue && laws[k]->split_nodes())
             core::add_vertex_point_geometry(offline, c);
           else if (c != core::InterfaceClass::glue)
@@ -253,6 +268,15 @@ namespace fracas::interfaces
     for (const auto &l : laws)
       if (l)
         l->add_stiffness_row_sums(mass, row_sums);
+  }
+
+  void
+  InterfaceSystem::add_damping_row_sums(const std::vector<double> &mass,
+                                        std::vector<double> &row_sums) const
+  {
+    for (const auto &l : laws)
+      if (l)
+        l->add_damping_row_sums(mass, row_sums);
   }
 
   double

@@ -32,6 +32,7 @@ namespace fracas::postprocess
       EH_off,
       E_viscous,
       E_springs,
+      E_dashpot,
       E_absorbed,
       E_source,
       E_nucleation,
@@ -49,6 +50,7 @@ namespace fracas::postprocess
                                                  "EH_off",
                                                  "E_viscous",
                                                  "E_springs",
+                                                 "E_dashpot",
                                                  "E_absorbed",
                                                  "E_source",
                                                  "E_nucleation",
@@ -73,7 +75,8 @@ namespace fracas::postprocess
    * The paper's energy budget (Okubo et al. 2019, eqs. 19-27; MODEL.md 6)
    * inside the volume V_0 bounded by the mesh edges S_0 (or the whole domain
    * if the mesh has none), every term measured where it happens:
-   *   E_R + E_K + E_G^on + E_G^off + E_H + [viscous + springs + absorbed]
+   *   E_R + E_K + E_G^on + E_G^off + E_H + [viscous + springs + dashpots +
+   *   absorbed]
    *     = -(Delta W + E_S0^0) + [source work].
    * Delta W = sum over V_0's cells of A (sigma0 : eps + 1/2 eps : C : eps);
    * E_K the kinetic energy (change since t = 0); E_R = -int int_S0 (T - T0)
@@ -151,7 +154,7 @@ namespace fracas::postprocess
         t[k] = now[k] - initial[k];
       const double left = t[ER] + t[EK] + t[EG_on] + t[EG_off] + t[EH_on] +
                           t[EH_off] + t[E_viscous] + t[E_springs] +
-                          t[E_absorbed];
+                          t[E_dashpot] + t[E_absorbed];
       const double right    = -(t[dW] + t[ES0]) + t[E_source] + t[E_nucleation];
       const double residual = left - right;
       const double input    = std::max(
@@ -334,6 +337,7 @@ namespace fracas::postprocess
             t[E_springs] +=
               law->interface_stored_energy(i, u.data()) +
               in.length[i] * (tx * mean_jump[0] + ty * mean_jump[1]);
+            t[E_dashpot] += law->dashpot_dissipation(i);
           }
     }
 
@@ -364,6 +368,7 @@ namespace fracas::postprocess
           // counts with the share of its length inside (the law's
           // volume_share), the rest of its work crossing S_0 (surface_work()).
           const auto *volume_share = law->field("volume_share");
+          const auto *dashpot      = law->field("dashpot_work");
           for (std::size_t p = 0; p < points.n(); ++p)
             {
               if (!points.reported[p])
@@ -380,7 +385,9 @@ namespace fracas::postprocess
               const double fracture = cohesion + friction[p] - heat[p];
               t[fault ? EG_on : EG_off] += w * fracture;
               t[fault ? EH_on : EH_off] += w * heat[p];
-              t[E_springs] += w * (work[p] - cohesion - friction[p]);
+              const double damped = dashpot ? (*dashpot)[p] : 0.0;
+              t[E_springs] += w * (work[p] - cohesion - friction[p] - damped);
+              t[E_dashpot] += w * damped;
               if (ruptured && std::isfinite((*ruptured)[p]))
                 t[rupture_length] += w;
               if (fault)
@@ -414,7 +421,7 @@ namespace fracas::postprocess
     "(Delta W), EK (kinetic, change since t = 0), ER (radiated through S_0), "
     "ES0 (E_S0^0), EG_on, EG_off (fracture energies on and off the fault), "
     "EH_on, EH_off (heat), E_viscous (damping), E_springs (glue, elastic "
-    "loading and contact springs), E_absorbed (boundary dashpots, whole "
+    "loading and contact springs), E_dashpot (interface dashpots), E_absorbed (boundary dashpots, whole "
     "domain only), E_source (point source) [J/m], L (ruptured fault length in "
     "V_0) [m], residual [J/m] = E_R + E_K + E_G + E_H + numerical terms + "
     "Delta W + E_S0^0 - E_source, rel_residual (over |Delta W + E_S0^0| or "

@@ -41,6 +41,11 @@ namespace fracas::core
     add_stiffness_row_sums(const std::vector<double> &mass,
                            std::vector<double>       &row_sums) const = 0;
 
+    /// The same for the interface dashpots' damping matrix.
+    virtual void
+    add_damping_row_sums(const std::vector<double> &mass,
+                         std::vector<double>       &row_sums) const = 0;
+
     /// Stored in the interfaces (each once over the ranks) [J/m].
     virtual double
     stored_energy(const double *u) const = 0;

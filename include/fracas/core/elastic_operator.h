@@ -11,18 +11,34 @@ namespace fracas::core
 {
   /**
    * The constant-strain triangles: internal forces f_i = -A sigma . grad N_i
-   * (plane strain, small strain) and Munjiza's viscous damping, a viscous
-   * stress eta * sym(grad v) with eta = fraction * 2 h sqrt(E rho) per cell.
+   * (plane strain, small strain) and viscous damping: Munjiza's, a viscous
+   * stress eta * sym(grad v) with eta = fraction * 2 h sqrt(E rho) per cell,
+   * plus SEM2DPACK's Kelvin-Voigt, tau C : sym(grad v) with tau in units of
+   * the cells' stable step. Both are one isotropic viscosity per cell,
+   * sigma_v = eta_lambda tr(edot) I + 2 eta_mu edot.
    * Loops over the flat arrays of OfflineData; no deal.II in here.
    */
   class ElasticOperator
   {
   public:
-    /// @p damping_fraction: eta / eta_crit per owned cell (empty or all 0: no
-    /// damping, and no cost).
+    /// @p damping_fraction: eta / eta_crit per owned cell; @p
+    /// kelvin_voigt_fraction: tau / dt_cells per owned cell (each empty or
+    /// all 0: none; both: no damping, and no cost).
     ElasticOperator(const OfflineData         &data,
                     const Material            &material,
-                    const std::vector<double> &damping_fraction);
+                    const std::vector<double> &damping_fraction,
+                    const std::vector<double> &kelvin_voigt_fraction = {});
+
+    /// Sets tau = fraction * dt_cells of the Kelvin-Voigt damping [s] (the
+    /// time integrator, once it knows dt_cells).
+    void
+    set_kelvin_voigt_unit(double cell_time_step);
+
+    bool
+    has_kelvin_voigt() const
+    {
+      return !kelvin_voigt.empty();
+    }
 
     /**
      * The fused leapfrog pass over the cells [begin, end): for each cell,
@@ -79,13 +95,13 @@ namespace fracas::core
     {
       return std::size_t(data.cells.n_owned) *
              (2 * 3 * 6 * sizeof(double) + 8 * sizeof(double) +
-              (has_damping() ? sizeof(double) : 0));
+              (has_damping() ? 2 * sizeof(double) : 0));
     }
 
     bool
     has_damping() const
     {
-      return !viscosity.empty();
+      return !viscosity_mu.empty();
     }
 
   private:
@@ -101,10 +117,18 @@ namespace fracas::core
               double       *dissipation,
               double       *stress) const;
 
-    const OfflineData &data;
-    double             density, lambda, mu;
-    std::vector<double>
-      viscosity; ///< eta per owned cell [Pa s]; empty without damping
+    /// eta_lambda, eta_mu per cell from Munjiza's eta and the Kelvin-Voigt
+    /// tau.
+    void
+    combine_viscosities();
+
+    const OfflineData  &data;
+    double              density, lambda, mu;
+    std::vector<double> munjiza;      ///< eta per owned cell [Pa s]
+    std::vector<double> kelvin_voigt; ///< tau / dt_cells per owned cell [-]
+    double              kelvin_voigt_unit = 0; ///< dt_cells [s]
+    /// The viscosity per owned cell [Pa s]; empty without damping.
+    std::vector<double> viscosity_lambda, viscosity_mu;
   };
 } // namespace fracas::core
 

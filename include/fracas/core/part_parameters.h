@@ -44,10 +44,12 @@ namespace fracas::core
     parse(dealii::ParameterHandler &prm);
   };
 
-  /// Damping: Munjiza's viscous fraction as a function of x, y.
+  /// Damping: Munjiza's viscous fraction and the Kelvin-Voigt time (in
+  /// units of the cells' stable step) as functions of x, y.
   struct DampingParameters
   {
-    std::string expression = "0";
+    std::string expression              = "0";
+    std::string kelvin_voigt_expression = "0";
     Constants   constants;
 
     static void
@@ -58,6 +60,9 @@ namespace fracas::core
     /// eta / eta_crit at each owned cell's centroid [-].
     std::vector<double>
     fractions(const OfflineData &data) const;
+    /// tau / dt_cells at each owned cell's centroid [-].
+    std::vector<double>
+    kelvin_voigt_fractions(const OfflineData &data) const;
   };
 
   /// Sources: a point force with a Ricker time function.

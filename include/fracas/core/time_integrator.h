@@ -29,6 +29,9 @@ namespace fracas::core
     double stable_dt = 0, dt = 0;
     double element_bound = 0, coupling_bound = 0; ///< [1/s^2]
     double damping_ratio = 0;                     ///< xi [-]
+    /// max eigenvalue bounds of M^-1 C: the cells' damping and the interface
+    /// dashpots' (Gershgorin) [1/s]; xi = (cells + dashpots) / (2 omega).
+    double cell_damping_rate = 0, dashpot_damping_rate = 0;
   };
 
   /// Energies that left the mechanical system, accumulated over the steps
@@ -56,7 +59,7 @@ namespace fracas::core
   {
   public:
     TimeIntegrator(const OfflineData        &data,
-                   const ElasticOperator    &op,
+                   ElasticOperator          &op,
                    const Couplings          &couplings,
                    const BoundaryConditions &boundary,
                    const PointSource        &source,
@@ -68,8 +71,9 @@ namespace fracas::core
      * The stable step: omega_max^2 is bounded by the largest element
      * eigenvalue (the cells' blocks are disjoint) plus a Gershgorin bound of
      * the interface and boundary springs, reduced for explicit damping,
-     * dt <= 2 / omega (sqrt(1 + xi^2) - xi). Sets dt (CFL number times it, or
-     * the user's step, refused with InputError above it).
+     * dt <= 2 / omega (sqrt(1 + xi^2) - xi). Sets the Kelvin-Voigt damping's
+     * unit, the cells' stable step 2 / sqrt(cells' bound), first. Sets dt (CFL
+     * number times it, or the user's step, refused with InputError above it).
      */
     StableStep
     setup_time_step(MPI_Comm communicator);
@@ -219,7 +223,7 @@ namespace fracas::core
                  const std::vector<double> &b) const;
 
     const OfflineData        &data;
-    const ElasticOperator    &op;
+    ElasticOperator          &op; ///< its Kelvin-Voigt time is set here
     const Couplings          &couplings;
     const BoundaryConditions &boundary;
     const PointSource        &source;

@@ -46,7 +46,19 @@ namespace fracas::interfaces
     /// sigma0 (xx, yy, xy) [Pa]
     std::array<double, 3> initial_stress = {{0, 0, 0}};
     Batch                 batch;
+    /// Interface damping: beta of the dashpot Z = beta diag(rho c_p, rho c_s)
+    /// / 2 on the relative velocity (doc/model.md, "Interface damping") [-].
+    double dashpot_fraction = 0;
   };
+
+  /// The interface dashpot's impedances (normal, shear) [Pa s/m]: the
+  /// fraction of half the upwind impedances rho c_p, rho c_s.
+  inline std::array<double, 2>
+  dashpot_impedance(const Setup &s)
+  {
+    const double half = 0.5 * s.dashpot_fraction * s.material.density;
+    return {{half * s.material.c_p, half * s.material.c_s}};
+  }
 
   using core::ForceInput;
 
@@ -156,6 +168,30 @@ namespace fracas::interfaces
     virtual void
     add_stiffness_row_sums(const std::vector<double> &mass,
                            std::vector<double>       &row_sums) const = 0;
+
+    /**
+     * The same for the law's damping matrix (the interface dashpots), for
+     * the damping ratio of the stable step; nothing without dashpots.
+     */
+    virtual void
+    add_damping_row_sums(const std::vector<double> &mass,
+                         std::vector<double>       &row_sums) const
+    {
+      (void)mass;
+      (void)row_sums;
+    }
+
+    /**
+     * The energy the dashpot of interface i dissipated so far (glue laws
+     * with accounting; the point laws keep theirs per point, field
+     * "dashpot_work") [J/m].
+     */
+    virtual double
+    dashpot_dissipation(const std::uint32_t i) const
+    {
+      (void)i;
+      return 0;
+    }
 
     /**
      * Bytes that add_forces() reads or writes per step in the law's own

@@ -85,6 +85,9 @@ namespace fracas::interfaces
     void
     add_stiffness_row_sums(const std::vector<double> &mass,
                            std::vector<double>       &row_sums) const override;
+    void
+    add_damping_row_sums(const std::vector<double> &mass,
+                         std::vector<double>       &row_sums) const override;
 
     /// The laws' stored energy, work on the cells, streamed bytes.
     double
@@ -115,10 +118,11 @@ namespace fracas::interfaces
     unsigned int         points_per_edge   = 2;
     core::PointPlacement placement         = core::PointPlacement::gauss;
     std::string          region_expression = "0";
+    double               dashpot_fraction  = 0;
     Constants            constants;
     std::unique_ptr<dealii::FunctionParser<2>>                           region;
     std::array<std::unique_ptr<InterfaceLaw>, core::n_interface_classes> laws;
-    const core::OfflineData *data = nullptr;
+    const core::OfflineData *data       = nullptr;
     bool                     accounting = false;
     /// Mutable state of the accounting, as the laws' (held by pointer).
     std::unique_ptr<SurfaceWork> surface = std::make_unique<SurfaceWork>();

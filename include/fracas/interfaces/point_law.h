@@ -5,6 +5,7 @@
 #include <fracas/interfaces/interface_law.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <string>
@@ -340,6 +341,7 @@ namespace fracas::interfaces
           frame.tau0[p]       = txn[0] * ny - txn[1] * nx;
         }
       frame.reported = points->reported;
+      dashpot        = dashpot_impedance(s);
       fields.clear();
       add_field("normal_traction", &frame.normal);
       add_field("shear_traction", &frame.shear);
@@ -428,6 +430,7 @@ namespace fracas::interfaces
     void
     add_forces(const ForceInput &input, double *force) override
     {
+      time_step = input.dt;
       derived().begin_step(input.time);
       const auto &d = *this->setup.data;
       const auto &b = this->setup.batch;
@@ -494,6 +497,33 @@ namespace fracas::interfaces
       // add mass.
       if (points->at_vertices)
         return;
+      add_point_row_sums(mass, row_sums, [this](const std::size_t p) {
+        return derived().initial_stiffness(p);
+      });
+    }
+
+    /// The dashpots' damping matrix, as the springs' stiffness (intact
+    /// points: D = 0).
+    void
+    add_damping_row_sums(const std::vector<double> &mass,
+                         std::vector<double>       &row_sums) const override
+    {
+      if (points->at_vertices || (dashpot[0] == 0 && dashpot[1] == 0))
+        return;
+      add_point_row_sums(mass, row_sums, [this](const std::size_t) {
+        return dashpot;
+      });
+    }
+
+  private:
+    /// Adds the row sums of the per-point coupling w (c_n n n + c_t t t),
+    /// c = coefficients(p), of the batch.
+    template <typename Coefficients>
+    void
+    add_point_row_sums(const std::vector<double> &mass,
+                       std::vector<double>       &row_sums,
+                       const Coefficients        &coefficients) const
+    {
       const core::Interfaces &in = this->setup.data->interfaces;
       for (std::uint32_t i = this->setup.batch.begin; i < this->setup.batch.end;
            ++i)
@@ -505,7 +535,7 @@ namespace fracas::interfaces
           for (unsigned int q = 0; q < points->n_per_interface; ++q)
             {
               const std::size_t p      = point_index(i, q);
-              const auto        k      = derived().initial_stiffness(p);
+              const auto        k      = coefficients(p);
               const double      w      = points->weight[p];
               const double      phi[2] = {1 - points->s[q], points->s[q]};
               for (unsigned int side = 0; side < 2; ++side)
@@ -528,6 +558,7 @@ namespace fracas::interfaces
         }
     }
 
+  public:
     void
     traction_change(const std::uint32_t i,
                     const unsigned int  q,
@@ -593,6 +624,10 @@ namespace fracas::interfaces
 
     const core::PointGeometry *points = nullptr;
     PointFrame                 frame;
+    /// The interface dashpot's Z_n, Z_t [Pa s/m] (0: none); the step of the
+    /// current evaluation [s].
+    std::array<double, 2> dashpot   = {{0, 0}};
+    double                time_step = 0;
 
   private:
     Derived &
