@@ -134,7 +134,8 @@ namespace fracas::core
       "expression of the cell centroid x, y [m] (with the constants, e.g. R0), "
       "e.g. `abs(y) < 0.2*R0 ? 0.2 : 0' for two element rows along a fault "
       "at h = 0.1 R_0 (SEM2DPACK: 0.1-0.3 in one or two rows). Adds to the "
-      "Viscous fraction's damping; 0 everywhere: none (and no cost).");
+      "Viscous fraction's damping; 0 everywhere: none (and no cost). See "
+      "doc/numerical-damping.md.");
     prm.leave_subsection();
   }
 

@@ -65,7 +65,7 @@ namespace fracas::interfaces
             "regularization: a break spreads over a few tau_c instead of one "
             "step, and the fracture energy grows with the loading rate); 0: "
             "the damage follows the kinematics at once (the paper's law)" +
-              expression + " E.g. 0.01*R0/cs.");
+              expression + " E.g. 0.01*R0/cs; see doc/numerical-damping.md.");
       prm.declare_entry(
         "Elastic loading factor",
         "100",

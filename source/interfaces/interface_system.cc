@@ -92,7 +92,7 @@ namespace fracas::interfaces
       "modes, where [v] is large, and barely a resolved wave, whose [v] is the "
       "spring's compliance times the stress rate; it lowers the stable step "
       "(damping ratio) and dissipates the energy budget's E_dashpot. 0: none, "
-      "at no cost. Not on the fault's edges.");
+      "at no cost. Not on the fault's edges. See doc/numerical-damping.md.");
     prm.declare_entry(
       "Breakable region",
       "0",

@@ -25,7 +25,7 @@ namespace fracas::interfaces
   }
 
   /**
-   * The interface damping of the glue (doc/model.md, "Interface damping"):
+   * The interface damping of the glue (doc/numerical-damping.md, "Interface damping"):
    * a dashpot Z [v] on the relative velocity of the two cells along every
    * glue edge, integrated with the glue's edge quadrature on the linear
    * jump, as its springs. [v] over a step is ([u]_n+1 - [u]_n) / dt =
