@@ -390,6 +390,19 @@ set_tests_properties(damage/low-resolution-2km-run damage/low-resolution-2km-twi
 fracas_check(damage/low-resolution-2km "damage/low-resolution-2km-run;damage/low-resolution-2km-twin-run"
   ${CHECK} damage-case --min-share 0.8 --over 10:20 --r0 1193.8 --cs 3333.33
   output-low-resolution-2km output-low-resolution-2km-twin)
+# The case study's S = 0.7 twin (low resolution: the same mesh, damping and
+# classes, the cohesion at 1e12 Pa; the S = 0.7 scenes' 1.2 L_c patch; to
+# 15 R_0 / c_s) turns supershear before 10 R_0 on both sides.
+fracas_run(damage/low-resolution-S0.7-twin-run output-low-resolution-S0.7-twin ${MPI2} ${FRACAS} ${LOW_RESOLUTION}
+  --set "Interfaces/cohesive/Tensile strength=1e12" --set "Interfaces/cohesive/Shear strength=1e12"
+  --set "Initial stress/depth/S ratio=0.7" --set "Interfaces/slip weakening/Nucleation/weak patch/Length=1.2*Lc"
+  --set "Time/End time=15*R0/cs" --set "Postprocessors/List of postprocessors=fault"
+  --output output-low-resolution-S0.7-twin)
+set_tests_properties(damage/low-resolution-S0.7-twin-run PROPERTIES PROCESSORS 2)
+fracas_check(damage/low-resolution-S0.7-twin-supershear damage/low-resolution-S0.7-twin-run
+  ${Python3_EXECUTABLE} ${DAMAGE}/transition_check.py ${PROJECT_SOURCE_DIR}/contrib/rupture_velocity.py
+  output-low-resolution-S0.7-twin --r0 1193.8 --cs 3333.33 --before 10)
+
 # Mesh dependency: the same case on a second Delaunay mesh (fault element
 # size 0.095 R_0, 5 % apart: another topology): type fractions within 0.1,
 # orientation histograms within an L1 distance of 0.15, extensional share and
