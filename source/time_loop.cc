@@ -235,26 +235,74 @@ namespace fracas
           << " matched through the ghost exchange\n";
   }
 
+  namespace
+  {
+    /// The owned cell with the largest |value| of a 6-per-cell field, a
+    /// non-finite value counting as infinite (std::max would drop a NaN).
+    std::pair<double, std::uint32_t>
+    largest_magnitude(const std::vector<double> &field, const std::uint32_t n)
+    {
+      std::pair<double, std::uint32_t> worst = {0.0, 0};
+      for (std::uint32_t c = 0; c < n; ++c)
+        for (unsigned int k = 0; k < core::dofs_per_cell; ++k)
+          {
+            const double x = field[core::dofs_per_cell * std::size_t(c) + k];
+            const double a = std::isfinite(x) ? std::abs(x) : HUGE_VAL;
+            if (a > worst.first)
+              worst = {a, c};
+            if (a == HUGE_VAL)
+              return worst;
+          }
+      return worst;
+    }
+  } // namespace
+
   void
   TimeLoop::check_finite() const
   {
-    // A diverging run ends with a message, never with NaN output: a particle
-    // speed above c_p means strains of order one, far outside small strain.
-    double      largest = 0;
-    const auto &v       = integrator->velocity();
-    for (std::size_t k = 0;
-         k < core::dofs_per_cell * std::size_t(offline.cells.n_owned);
-         ++k)
-      largest = std::max(largest, std::abs(v[k]));
-    largest = Utilities::MPI::max(largest, comm);
-    if (!(largest < material.c_p))
-      throw InputError(
-        "The solution diverged before t = " +
-        format_number(integrator->time()) + " s (step " +
-        std::to_string(integrator->step_number()) +
-        "), with a particle speed of " + format_number(largest) +
-        " m/s: the time step is above the stable limit or the coupling is not coercive "
-        "(raise Interfaces/interior penalty/Penalty parameter, lower Time/CFL number).");
+    // A diverging run ends with a message, never with NaN output: a
+    // non-finite displacement or velocity, or a particle speed above c_p
+    // (strains of order one, far outside small strain).
+    const std::uint32_t n = offline.cells.n_owned;
+    const auto [u_worst, u_cell] =
+      largest_magnitude(integrator->displacement(), n);
+    const auto [v_worst, v_cell] = largest_magnitude(integrator->velocity(), n);
+    // A non-finite velocity is named first: it makes u non-finite too.
+    const bool   u_bad = u_worst == HUGE_VAL && v_worst != HUGE_VAL;
+    const double worst = u_bad ? HUGE_VAL : v_worst;
+    const auto   cell  = u_bad ? u_cell : v_cell;
+    // The rank with the worst value tells where (the cell's centroid).
+    struct
+    {
+      double value;
+      int    rank;
+    } local = {worst, static_cast<int>(Utilities::MPI::this_mpi_process(comm))},
+      global;
+    MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm);
+    if (global.value < material.c_p)
+      return;
+    double where[2] = {0, 0};
+    if (local.rank == global.rank && n > 0)
+      {
+        const double *xc = &offline.cells.coordinates[6 * std::size_t(cell)];
+        where[0]         = (xc[0] + xc[2] + xc[4]) / 3;
+        where[1]         = (xc[1] + xc[3] + xc[5]) / 3;
+      }
+    MPI_Bcast(where, 2, MPI_DOUBLE, global.rank, comm);
+    const bool infinite = global.value == HUGE_VAL;
+    const bool in_u     = infinite && Utilities::MPI::max(u_bad ? 1 : 0, comm);
+    const std::string what =
+      infinite ?
+        std::string("a non-finite ") + (in_u ? "displacement" : "velocity") :
+        "a particle speed of " + format_number(global.value) + " m/s";
+    throw InputError(
+      "The solution diverged before t = " + format_number(integrator->time()) +
+      " s (step " + std::to_string(integrator->step_number()) + "), with " +
+      what + " in the cell at (" + format_number(where[0]) + ", " +
+      format_number(where[1]) +
+      ") m: the time step is above the stable limit, the coupling is not coercive "
+      "(raise Interfaces/interior penalty/Penalty parameter, lower Time/CFL number), "
+      "or an input (an initial condition, a law's parameter) is not finite.");
   }
 
   void

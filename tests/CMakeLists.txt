@@ -74,6 +74,17 @@ bad_input(bad-function "Initial conditions/Velocity/Function expression = <.*> d
   --validate ${SMALL} --set "Initial conditions/Velocity/Function expression=exp(-x^2$<SEMICOLON> 0")
 bad_input(mesh-file-missing "Mesh/File name: cannot open <no_such_mesh.msh>" ${SMALL} --set Mesh/Source=file
   --set "Mesh/File name=no_such_mesh.msh" --output output-bad-mesh)
+# A NaN stops the run: an initial velocity that is NaN in one quadrant ends
+# at step 0 with exit code 1 and a message naming the field and where (1 and
+# 2 ranks; std::max-style reductions would have dropped the NaN).
+bad_input(nan-initial-velocity "diverged before t = 0 s .step 0.*non-finite velocity in the cell at"
+  ${SMALL} --set "Initial conditions/Velocity/Function expression=if(x > 0 & y > 0, sqrt(-1), 0)$<SEMICOLON> 0"
+  --output output-nan-velocity)
+fracas_test(parameters/nan-initial-velocity-2-ranks ${CHECK} expect-error
+  --pattern "with a non-finite velocity in the cell at" -- ${MPI2} ${FRACAS} ${SMALL}
+  --set "Initial conditions/Velocity/Function expression=if(x > 0 & y > 0, sqrt(-1), 0)$<SEMICOLON> 0"
+  --output output-nan-velocity-2)
+set_tests_properties(parameters/nan-initial-velocity-2-ranks PROPERTIES PROCESSORS 2)
 bad_input(dt-above-bound "Time/Time step = 0.01 s is above the stable bound" ${SMALL} --set "Time/Time step=0.01"
   --output output-bad-dt)
 bad_input(unknown-option "Unknown option.*frobnicate" ${SMALL} --frobnicate)

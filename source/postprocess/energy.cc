@@ -83,8 +83,15 @@ namespace fracas::postprocess
       const std::size_t n_nodes =
         3 * std::size_t(view.offline_data().cells.n_owned);
       double result = 0;
+      // A non-finite speed is reported as infinite (std::max would drop a
+      // NaN, and MPI's max of one is undefined).
       for (std::size_t k = 0; k < n_nodes; ++k)
-        result = std::max(result, std::hypot(v[2 * k], v[2 * k + 1]));
+        {
+          const double speed = std::hypot(v[2 * k], v[2 * k + 1]);
+          result = std::isfinite(speed) ? std::max(result, speed) : HUGE_VAL;
+          if (result == HUGE_VAL)
+            break;
+        }
       return dealii::Utilities::MPI::max(result, view.communicator());
     }
 
