@@ -122,6 +122,16 @@ fracas_check(mpi/same-result-1-and-2-ranks "mpi/run-1-rank;mpi/run-2-ranks" ${CH
   --columns kinetic_energy,strain_energy,interface_energy,max_speed --rtol 1e-10
   output-ranks-1 output-ranks-2)
 
+# A NaN in a middle row of the statistics fails the checks that read them
+# (std::max-style reductions would keep the other rows' value).
+set(PERTURB ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/perturb_output.py)
+fracas_check(mpi/same-statistics-fails-on-nan-row mpi/run-1-rank ${CHECK} expect-failure
+  --pattern "finite in both runs" -- ${PERTURB} output-ranks-1 perturbed-nan-row nan-row statistics.csv:kinetic_energy
+  --next ${CHECK} same-statistics --columns kinetic_energy,max_speed --rtol 1e-10 output-ranks-1 perturbed-nan-row)
+fracas_check(mpi/column-bound-fails-on-nan-row mpi/run-1-rank ${CHECK} expect-failure
+  --pattern "max_speed: .* rows, 1 not finite" -- ${PERTURB} output-ranks-1 perturbed-nan-speed nan-row
+  statistics.csv:max_speed --next ${CHECK} column-bound --columns max_speed --use-max --rtol 1e12 perturbed-nan-speed)
+
 # --- output --------------------------------------------------------------------
 fracas_test(output/vtu-pvtu-pvd-1-rank ${CHECK} output --dir output-vtu-1 --cells 1444 --steps 6 --ranks 1 --
   ${FRACAS} ${SMALL} --output output-vtu-1)

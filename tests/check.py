@@ -278,6 +278,9 @@ def same_csv(args):
         nan_mismatch += sum(1 for p, q in zip(x, y) if math.isnan(p) != math.isnan(q))
         compared += len(finite)
         if not finite:
+            # A column NaN in both runs compares nothing: two runs that never
+            # ruptured must not agree by default.
+            check(False, f"column {header[column]}: no finite value to compare")
             continue
         scale = max(max(abs(p) for p, _ in finite), 1e-300)
         difference = max(abs(p - q) for p, q in finite)
@@ -439,11 +442,13 @@ def damage_case(args):
         speeds = []
         for directory in (damage, twin):
             ta, tb = rupture_time_at(directory, a)[side], rupture_time_at(directory, b)[side]
-            speeds.append((b - a) / (tb - ta) / args.cs if tb > ta else math.inf)
+            # A NaN rupture time (never reached) is no speed, not an infinite one.
+            finite = math.isfinite(ta) and math.isfinite(tb)
+            speeds.append(((b - a) / (tb - ta) / args.cs if tb > ta else math.inf) if finite else math.nan)
         label = "x > 0" if side == 0 else "x < 0"
         print(f"figure: mean_rupture_speed_{'right' if side == 0 else 'left'}: damage {speeds[0]:.4f}, "
               f"no damage {speeds[1]:.4f} c_s over {args.over} R_0")
-        check(math.isfinite(speeds[0]) and speeds[0] < speeds[1],
+        check(math.isfinite(speeds[0]) and not math.isnan(speeds[1]) and speeds[0] < speeds[1],
               f"{label}: the damage run is slower over {args.over} R_0 ({speeds[0]:.3f} < {speeds[1]:.3f} c_s)")
 
 
@@ -564,6 +569,11 @@ def column_bound(args):
     with open(os.path.join(args.dirs[0], "statistics.csv")) as f:
         rows = list(csv.DictReader(f))
     values = [abs(float(r[args.columns])) if args.abs else float(r[args.columns]) for r in rows]
+    # Every row must be finite (max() would drop a NaN that is not first).
+    bad = sum(1 for v in values if not math.isfinite(v))
+    check(values and bad == 0, f"{args.columns}: {len(values)} rows, {bad} not finite")
+    if bad or not values:
+        return
     value = max(values) if args.use_max else values[-1]
     reference = float(rows[0][args.reference]) if args.reference else 1.0
     if args.reference_max:
@@ -593,12 +603,16 @@ def same_statistics(args):
         with open(os.path.join(d, "statistics.csv")) as f:
             tables.append(list(csv.DictReader(f)))
     check(len(tables[0]) == len(tables[1]) and len(tables[0]) > 1, "same number of rows")
-    worst = 0.0
+    worst, bad = 0.0, 0
     for a, b in zip(*tables):
         for column in args.columns.split(","):
             x, y = float(a[column]), float(b[column])
+            if not (math.isfinite(x) and math.isfinite(y)):
+                bad += 1
+                continue
             scale = max(abs(x), abs(y), 1e-300)
             worst = max(worst, abs(x - y) / scale)
+    check(bad == 0, f"every value of {args.columns} finite in both runs ({bad} not)")
     check(worst <= args.rtol, f"columns {args.columns} agree to {args.rtol} relative (worst {worst:.3g})")
 
 

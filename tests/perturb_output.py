@@ -7,6 +7,7 @@ perturb_output.py SRC DST scale-slip-rate F   fault receivers' slip rate times F
 perturb_output.py SRC DST drop-receiver X     the receiver at x = X m removed
 perturb_output.py SRC DST drop-file NAME      the file NAME left out of the copy
 perturb_output.py SRC DST scale-column FILE:COLUMN F   every value of COLUMN in FILE times F
+perturb_output.py SRC DST nan-row FILE:COLUMN     COLUMN of FILE's middle row NaN
 """
 import csv
 import os
@@ -53,6 +54,17 @@ def main():
             r[column] = repr(float(r[column]) * factor)
             return r
         rewrite(os.path.join(dst, name), scale_column)
+    elif mode == "nan-row":
+        name, column = value.split(":")
+        with open(os.path.join(dst, name)) as f:
+            middle = (sum(1 for _ in f) - 1) // 2
+        rows = iter(range(10**9))
+
+        def nan_middle(r):
+            if next(rows) == middle:
+                r[column] = "nan"
+            return r
+        rewrite(os.path.join(dst, name), nan_middle)
     elif mode == "drop-file":
         os.remove(os.path.join(dst, value))
     else:
