@@ -38,6 +38,11 @@ fracas_test(parameters/print-defaults
   ${CMAKE_COMMAND} -DFRACAS=${FRACAS} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/defaults.prm
   -P ${CMAKE_CURRENT_SOURCE_DIR}/print_and_validate.cmake)
 
+# Every scene users run (each .prm under prm/, found when the test runs)
+# passes --validate.
+fracas_test(parameters/validate-every-scene ${CMAKE_COMMAND} -DFRACAS=${FRACAS}
+  -DPRM_DIR=${PROJECT_SOURCE_DIR}/prm -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_scenes.cmake)
+
 # Each bad input ends with exit code 1 and a message naming the parameter.
 function(bad_input name pattern)
   fracas_test(parameters/${name} ${CHECK} expect-error --pattern ${pattern} -- ${FRACAS} ${ARGN})
