@@ -489,8 +489,10 @@ set(HARD ${LOW_RESOLUTION} --set "Mesh/Rectangle/Fault element size=0.2" --set "
   --set "Postprocessors/List of postprocessors=energy, fractures")
 function(hard_case name)
   fracas_run(damage/hard-${name}-run output-hard-${name} ${FRACAS} ${ARGN} --output output-hard-${name})
+  # 20 R_0 / c_s at 2 km: the run must get there (the guard stops a run whose
+  # fields turn non-finite, so its exit code 0 says they stayed finite).
   fracas_check(damage/hard-${name} damage/hard-${name}-run ${CHECK} finite-run --max-speed 100 --rtol 1e-3
-    output-hard-${name})
+    --end-time 7.1628 output-hard-${name})
 endfunction()
 hard_case(S1.5-step ${HARD} --set "Initial stress/depth/S ratio=1.5")
 hard_case(S2.0-step ${HARD} --set "Initial stress/depth/S ratio=2.0")
