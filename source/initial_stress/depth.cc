@@ -10,9 +10,10 @@ namespace fracas::initial_stress
   namespace Patterns = dealii::Patterns;
 
   /**
-   * The paper's initial stress at depth z (MODEL.md section 2): lithostatic
-   * effective sigma_yy0, sigma_xy0 from the S ratio, sigma_xx0 from the angle
-   * psi of sigma_1 to the fault; prints D_c, R_0, L_c and C_II^p.
+   * The paper's initial stress at depth z (doc/model.md, section 2):
+   * lithostatic effective sigma_yy0, sigma_xy0 from the S ratio, sigma_xx0
+   * from the angle psi of sigma_1 to the fault; prints D_c, R_0, L_c and
+   * C_II^p.
    */
   class Depth : public Interface
   {
@@ -134,7 +135,7 @@ namespace fracas::initial_stress
   FRACAS_REGISTER_INITIAL_STRESS(
     Depth,
     "depth",
-    "The paper's stress at depth z (MODEL.md 2): sigma_yy0 = -(rho - rho_w) g z, "
+    "The paper's stress at depth z (doc/model.md 2): sigma_yy0 = -(rho - rho_w) g z, "
     "sigma_xy0 from S, sigma_xx0 from psi; prints D_c, R_0, L_c, C_II^p. The .prm's "
     "expressions may use its constants R0 (R_0), Dc (D_c), Lc (the Griffith length), "
     "LcPR (the Palmer-Rice L_c), fs, fd, CIIp (C_II^p), Dcoff (D_c^off) [SI].")

@@ -1,5 +1,5 @@
 // The breakable off-fault interfaces: the paper's cohesive law with
-// mixed-mode damage, then friction and contact (MODEL.md section 4).
+// mixed-mode damage, then friction and contact (doc/model.md, section 4).
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
@@ -395,7 +395,7 @@ namespace fracas::interfaces
   FRACAS_REGISTER_BREAKABLE_LAW(
     Cohesive,
     "cohesive",
-    "The paper's cohesive law (MODEL.md 4): quadratic elastic loading to the peak "
+    "The paper's cohesive law (doc/model.md 4): quadratic elastic loading to the peak "
     "tensile cohesion C_I^p (Munjiza), linear elastic loading in shear to C_II^p + "
     "f_s |sigma_n|, linear softening after the peaks with mixed-mode damage "
     "D = min(1, sqrt(D_I^2 + D_II^2)) (irreversible, type D_T = D_I / D), slip-weakening "

@@ -1,5 +1,5 @@
 // The main fault: linear slip-weakening friction with FDEM elastic loading
-// (MODEL.md section 3), and the nucleation plugins.
+// (doc/model.md, section 3), and the nucleation plugins.
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>

@@ -8,7 +8,7 @@ namespace fracas::laws
   depth_state(const DepthParameters &p)
   {
     DepthState s;
-    // Lithostatic, effective (MODEL.md 2).
+    // Lithostatic, effective (doc/model.md 2).
     s.sigma_yy = -(p.rock_density - p.water_density) * p.gravity * p.depth;
     const double normal = -s.sigma_yy;
     // S = (f_s sigma_n - tau0) / (tau0 - f_d sigma_n), right-lateral.
@@ -23,7 +23,7 @@ namespace fracas::laws
     s.sigma_1 = center - radius;
     s.sigma_2 = center + radius;
 
-    // Main fault (MODEL.md 3): D_c from G_IIC^f, R_0, nucleation lengths.
+    // Main fault (doc/model.md 3): D_c from G_IIC^f, R_0, nucleation lengths.
     const double drop_strength =
       (p.static_friction - p.dynamic_friction) * normal; // tau_p - tau_r
     s.critical_slip = 2 * p.fault_fracture_energy / drop_strength;
@@ -38,8 +38,8 @@ namespace fracas::laws
       4 * p.shear_modulus * p.fault_fracture_energy /
       (M_PI * (1 - p.poisson_ratio) * stress_drop * stress_drop);
 
-    // Off-fault shear cohesion from the closeness to failure (MODEL.md 4, the
-    // consistent form).
+    // Off-fault shear cohesion from the closeness to failure (doc/model.md
+    // 4.1, the consistent form).
     const double phi = std::atan(p.static_friction);
     const double d   = p.closeness_to_failure;
     s.shear_cohesion =

@@ -72,7 +72,7 @@ namespace fracas::postprocess
   } // namespace
 
   /**
-   * The paper's energy budget (Okubo et al. 2019, eqs. 19-27; MODEL.md 6)
+   * The paper's energy budget (Okubo et al. 2019, eqs. 19-27; doc/model.md 6)
    * inside the volume V_0 bounded by the mesh edges S_0 (or the whole domain
    * if the mesh has none), every term measured where it happens:
    *   E_R + E_K + E_G^on + E_G^off + E_H + [viscous + springs + dashpots +
@@ -424,7 +424,7 @@ namespace fracas::postprocess
     "loading and contact springs), E_dashpot (interface dashpots), E_absorbed (boundary dashpots, whole "
     "domain only), E_source (point source) [J/m], L (ruptured fault length in "
     "V_0) [m], residual [J/m] = E_R + E_K + E_G + E_H + numerical terms + "
-    "Delta W + E_S0^0 - E_source, rel_residual (over |Delta W + E_S0^0| or "
+    "Delta W + E_S0^0 - E_source - E_nucleation, rel_residual (over |Delta W + E_S0^0| or "
     "the input), eta_r = (E_R + E_K) / (E_R + E_K + E_G^on + E_G^off) and "
     "Dc_eff [m]; the same as budget_* statistics columns.")
 } // namespace fracas::postprocess

@@ -8,7 +8,7 @@ namespace fracas::interfaces
 {
   /**
    * Nucleation: modifies the initial shear traction tau0 and the static
-   * friction f_s along the fault (MODEL.md section 3).
+   * friction f_s along the fault (doc/model.md, section 3.4).
    */
   class Nucleation
   {

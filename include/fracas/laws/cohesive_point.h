@@ -4,7 +4,7 @@
 namespace fracas::laws
 {
   /**
-   * The parameters of a breakable (cohesive) interface point (MODEL.md 4;
+   * The parameters of a breakable (cohesive) interface point (doc/model.md 4;
    * Okubo et al. 2019, appendix A), SI units.
    */
   struct CohesiveParameters

@@ -3,7 +3,8 @@
 
 namespace fracas::laws
 {
-  /// The inputs of the initial stress at depth (MODEL.md section 2), SI units.
+  /// The inputs of the initial stress at depth, SI units (doc/model.md,
+  /// section 2).
   struct DepthParameters
   {
     double depth                 = 2000; ///< z [m]
@@ -34,12 +35,12 @@ namespace fracas::laws
     double nucleation_length =
       0; ///< L_c = (1 + nu) / pi (tau_p - tau_r) mu D_c / (tau0 - tau_r)^2
     double griffith_length = 0; ///< 4 mu G / (pi (1 - nu) (tau0 - tau_r)^2)
-    double shear_cohesion  = 0; ///< C_II^p from d_MC (MODEL.md section 4)
+    double shear_cohesion  = 0; ///< C_II^p from d_MC (doc/model.md 4.1)
     double offfault_critical_slip =
       0; ///< D_c^off = 2 G^{f,off} / ((f_s - f_d)(-sigma_yy))
   };
 
-  /// Evaluates MODEL.md sections 2-4 for the given depth and S.
+  /// Evaluates doc/model.md sections 2-4 for the given depth and S.
   DepthState
   depth_state(const DepthParameters &p);
 } // namespace fracas::laws

@@ -24,7 +24,7 @@ namespace fracas::laws
   };
 
   /**
-   * One point of the main fault, FDEM style (MODEL.md section 3): stiff
+   * One point of the main fault, FDEM style (doc/model.md, section 3.6): stiff
    * elastic-loading springs (normal k_n, shear k_t) before slip, no
    * cohesion, linear slip-weakening friction on the total normal traction,
    * zero traction when open, penalty contact when closed. A return mapping:

@@ -4,7 +4,7 @@
 namespace fracas::laws
 {
   /**
-   * Linear slip-weakening friction (MODEL.md section 3):
+   * Linear slip-weakening friction (doc/model.md, section 3.1):
    * f(slip) = f_s - (f_s - f_d) min(slip, D_c) / D_c, and the shear strength
    * f(slip) max(0, -sigma_n) on the total normal stress (tension positive).
    */
