@@ -247,6 +247,15 @@ foreach(coupling penalty "interior penalty")
     -DPRM=${WAVES}/energy-balance.prm -DOUT=output-energy-balance-${tag} -DCOUPLING=${coupling}
     "-DCHECK_ARGS=column-bound$<SEMICOLON>--columns$<SEMICOLON>energy_balance_residual$<SEMICOLON>--abs$<SEMICOLON>--use-max$<SEMICOLON>--rtol$<SEMICOLON>1e-3"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
+  # The same with the interface dashpot (beta = 3) and a Kelvin-Voigt band
+  # added (their work on the cells is in the balance: measured 5e-6 and 2e-5
+  # on small.prm).
+  fracas_test(waves/energy-balance-${tag}-dashpot-kelvin-voigt ${CMAKE_COMMAND} -DFRACAS=${FRACAS}
+    -DCHECK=${Python3_EXECUTABLE}$<SEMICOLON>${CMAKE_CURRENT_SOURCE_DIR}/check.py
+    -DPRM=${WAVES}/energy-balance.prm -DOUT=output-energy-balance-${tag}-dashpot -DCOUPLING=${coupling}
+    "-DEXTRA=--set$<SEMICOLON>Interfaces/Dashpot fraction=3$<SEMICOLON>--set$<SEMICOLON>Damping/Kelvin-Voigt time=if(abs(y) < 500, 0.2, 0)"
+    "-DCHECK_ARGS=column-bound$<SEMICOLON>--columns$<SEMICOLON>energy_balance_residual$<SEMICOLON>--abs$<SEMICOLON>--use-max$<SEMICOLON>--rtol$<SEMICOLON>1e-3"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
 endforeach()
 
 # A generated mesh saved with Mesh/Save mesh as reads back with the same topology.
