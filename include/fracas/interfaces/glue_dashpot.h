@@ -25,9 +25,9 @@ namespace fracas::interfaces
   }
 
   /**
-   * The interface damping of the glue (doc/numerical-damping.md, "Interface damping"):
-   * a dashpot Z [v] on the relative velocity of the two cells along every
-   * glue edge, integrated with the glue's edge quadrature on the linear
+   * The interface damping of the glue (doc/numerical-damping.md, "Interface
+   * damping"): a dashpot Z [v] on the relative velocity of the two cells along
+   * every glue edge, integrated with the glue's edge quadrature on the linear
    * jump, as its springs. [v] over a step is ([u]_n+1 - [u]_n) / dt =
    * [v_n+1/2], from the jumps at the edge's node pairs (kept per interface:
    * ghost cells' u is exchanged, their v is not), so it sees the mid-step

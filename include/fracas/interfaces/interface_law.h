@@ -47,7 +47,8 @@ namespace fracas::interfaces
     std::array<double, 3> initial_stress = {{0, 0, 0}};
     Batch                 batch;
     /// Interface damping: beta of the dashpot Z = beta diag(rho c_p, rho c_s)
-    /// / 2 on the relative velocity (doc/numerical-damping.md, "Interface damping") [-].
+    /// / 2 on the relative velocity (doc/numerical-damping.md, "Interface
+    /// damping") [-].
     double dashpot_fraction = 0;
   };
 
