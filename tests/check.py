@@ -542,6 +542,98 @@ def live_progress(args, command):
     check(alive, "while the run was still going")
 
 
+
+def parse_every_output(directory):
+    """Every CSV under @p directory has whole, numeric rows of its header's
+    width; the PVDs list only PVTUs whose pieces are whole VTUs. One check
+    per file; returns (CSV files, rows, PVD datasets) checked."""
+    n_csv = n_rows = n_sets = 0
+    for root, _, files in os.walk(directory):
+        for name in sorted(files):
+            path = os.path.join(root, name)
+            if name.endswith(".csv"):
+                with open(path) as f:
+                    text = f.read()
+                lines = text.splitlines()
+                width = len(lines[0].split(",")) if lines else 0
+                bad = [k for k, line in enumerate(lines[1:], 2)
+                       if len(line.split(",")) != width
+                       or not all(is_number(x) for x in line.split(","))]
+                check(text.endswith("\n") and width > 0 and not bad,
+                      f"{path}: {len(lines) - 1} whole numeric rows of {width} columns"
+                      + (f" (bad rows {bad[:5]})" if bad else ""))
+                n_csv += 1
+                n_rows += len(lines) - 1
+            elif name.endswith(".pvd"):
+                datasets = ET.parse(path).getroot().findall("Collection/DataSet")  # raises when malformed
+                problems = []
+                for d in datasets:
+                    pvtu = os.path.join(root, d.get("file"))
+                    if not os.path.isfile(pvtu):
+                        problems.append(f"{d.get('file')} missing")
+                        continue
+                    for piece in ET.parse(pvtu).getroot().findall("PUnstructuredGrid/Piece"):
+                        vtu = os.path.join(os.path.dirname(pvtu), piece.get("Source"))
+                        grid = ET.parse(vtu).getroot().find("UnstructuredGrid/Piece")
+                        for array in grid.findall("PointData/DataArray") + grid.findall("CellData/DataArray"):
+                            data, n_bytes = decode_array(array.text)
+                            if len(data) != n_bytes:
+                                problems.append(f"{vtu}: {array.get('Name')} truncated")
+                check(not problems, f"{path}: {len(datasets)} datasets, every PVTU and VTU whole"
+                      + (f" ({problems[:3]})" if problems else ""))
+                n_sets += len(datasets)
+    return n_csv, n_rows, n_sets
+
+
+def outputs_parse(args):
+    """Every output file of each directory parses (parse_every_output)."""
+    for directory in args.dirs:
+        try:
+            n_csv, n_rows, n_sets = parse_every_output(directory)
+        except ET.ParseError as error:
+            check(False, f"{directory}: every XML file parses ({error})")
+            continue
+        print(f"{directory}: checked {n_csv} CSV files ({n_rows} rows) and {n_sets} PVD datasets")
+
+
+def killed_run_parses(args, command):
+    """Start a run, send it SIGTERM once its PVD lists --steps outputs (it
+    writes at every step, so the signal lands while it writes), and check
+    that every file it left parses."""
+    import shutil
+    import signal
+    import time
+    shutil.rmtree(args.dir, ignore_errors=True)
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    pvd = os.path.join(args.dir, args.pvd)
+    start, listed = time.monotonic(), 0
+    try:
+        while time.monotonic() - start < args.timeout and process.poll() is None:
+            try:
+                listed = len(ET.parse(pvd).getroot().findall("Collection/DataSet"))
+            except (OSError, ET.ParseError):
+                listed = 0  # not there yet (a reader may race the rename)
+            if listed >= args.steps:
+                break
+            time.sleep(0.05)
+        alive = process.poll() is None
+        process.send_signal(signal.SIGTERM)
+        code = process.wait(timeout=60)
+    finally:
+        if process.poll() is None:
+            process.kill()
+    check(alive and listed >= args.steps, f"the run was alive with {listed} outputs listed when signalled")
+    print(f"run ended with {code} after SIGTERM")
+    try:
+        n_csv, n_rows, n_sets = parse_every_output(args.dir)
+    except ET.ParseError as error:
+        check(False, f"every XML file parses ({error})")
+        return
+    print(f"checked {n_csv} CSV files ({n_rows} rows) and {n_sets} PVD datasets")
+    check(n_csv >= args.min_files, f"at least {args.min_files} CSV files were left (got {n_csv})")
+    check(n_sets >= args.steps, f"the PVDs list at least {args.steps} datasets (got {n_sets})")
+
+
 def energy_drift(args):
     """total_energy of statistics.csv: drift below rtol, no growing trend."""
     with open(os.path.join(args.dirs[0], "statistics.csv")) as f:
@@ -660,6 +752,8 @@ def main():
     parser.add_argument("--below-speed", type=float)
     parser.add_argument("--over")
     parser.add_argument("--timeout", type=float, default=60)
+    parser.add_argument("--pvd", default="solution.pvd")
+    parser.add_argument("--min-files", type=int, default=1)
     parser.add_argument("--plate-mode", choices=["one", "two"])
     parser.add_argument("--end-time", type=float)
     parser.add_argument("--max-speed", type=float, default=math.inf)
@@ -693,6 +787,8 @@ def main():
         "expect-failure": lambda: expect_failure(args, commands),
         "front": lambda: front(args),
         "live-progress": lambda: live_progress(args, command),
+        "killed-run-parses": lambda: killed_run_parses(args, command),
+        "outputs-parse": lambda: outputs_parse(args),
         "damage-plate": lambda: damage_plate(args),
         "finite-run": lambda: finite_run(args),
         "damage-case": lambda: damage_case(args),

@@ -8,6 +8,8 @@ perturb_output.py SRC DST drop-receiver X     the receiver at x = X m removed
 perturb_output.py SRC DST drop-file NAME      the file NAME left out of the copy
 perturb_output.py SRC DST scale-column FILE:COLUMN F   every value of COLUMN in FILE times F
 perturb_output.py SRC DST nan-row FILE:COLUMN     COLUMN of FILE's middle row NaN
+perturb_output.py SRC DST truncate FILE         FILE cut in the middle of its last third
+                                                (what a kill mid-write would leave)
 """
 import csv
 import os
@@ -65,6 +67,11 @@ def main():
                 r[column] = "nan"
             return r
         rewrite(os.path.join(dst, name), nan_middle)
+    elif mode == "truncate":
+        path = os.path.join(dst, value)
+        size = os.path.getsize(path)
+        with open(path, "r+b") as f:
+            f.truncate(size - size // 6 - 3)
     elif mode == "drop-file":
         os.remove(os.path.join(dst, value))
     else:

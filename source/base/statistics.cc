@@ -1,8 +1,10 @@
 #include <fracas/base/statistics.h>
 
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace fracas
@@ -10,11 +12,16 @@ namespace fracas
   void
   Statistics::open(const std::string &file_name)
   {
-    if (!file_name.empty())
+    // Created with its header and first row (end_row), so that no run
+    // leaves an empty file; a directory that cannot be written fails here.
+    name = file_name;
+    if (!name.empty())
       {
-        file.open(file_name);
-        if (!file)
-          throw std::runtime_error("Cannot write <" + file_name + ">.");
+        std::ofstream probe(name + ".tmp");
+        if (!probe)
+          throw std::runtime_error("Cannot write <" + name + ">.");
+        probe.close();
+        std::remove((name + ".tmp").c_str());
       }
   }
 
@@ -39,6 +46,12 @@ namespace fracas
       {
         for (const auto &entry : row)
           header.push_back(entry.first);
+        if (!name.empty())
+          {
+            file.open(name);
+            if (!file)
+              throw std::runtime_error("Cannot write <" + name + ">.");
+          }
         if (file.is_open())
           for (std::size_t i = 0; i < header.size(); ++i)
             file << header[i] << (i + 1 < header.size() ? "," : "\n");
@@ -52,9 +65,13 @@ namespace fracas
                                "> out of order.");
     if (file.is_open())
       {
-        file << std::setprecision(10);
+        // One write per row: a run killed mid-way leaves whole rows.
+        std::ostringstream text;
+        text << std::setprecision(10);
         for (std::size_t i = 0; i < row.size(); ++i)
-          file << row[i].second << (i + 1 < row.size() ? "," : "\n");
+          text << row[i].second << (i + 1 < row.size() ? "," : "\n");
+        const std::string line = text.str();
+        file.write(line.data(), line.size());
         file.flush();
       }
     last_row = row;

@@ -55,17 +55,16 @@ namespace fracas::interfaces
       void
       add_forces(const ForceInput &input, double *force) override
       {
-        const std::uint32_t *minus  = setup.data->interfaces.cell_minus.data();
-        const std::uint32_t *plus   = setup.data->interfaces.cell_plus.data();
-        const auto           kernel = derived().kernel(input.cell_stress);
-        const double        *u      = input.u;
-        for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+        if (!dashpot.active())
+          batch_loop<0>(input, force);
+        else
           {
-            const std::size_t m = 6 * std::size_t(minus[i]),
-                              p = 6 * std::size_t(plus[i]);
-            kernel(i, u + m, u + p, force + m, force + p);
+            if (dashpot.accounting_on())
+              batch_loop<2>(input, force);
+            else
+              batch_loop<1>(input, force);
+            dashpot.finish_step();
           }
-        dashpot.add_forces(input, force);
       }
 
       void
@@ -157,6 +156,28 @@ namespace fracas::interfaces
       derived() const
       {
         return static_cast<const Derived &>(*this);
+      }
+
+      /// The springs of the batch, with the dashpot (damped = 1, 2 with
+      /// accounting) fused into the same loop.
+      template <int damped>
+      void
+      batch_loop(const ForceInput &input, double *force)
+      {
+        const std::uint32_t *minus  = setup.data->interfaces.cell_minus.data();
+        const std::uint32_t *plus   = setup.data->interfaces.cell_plus.data();
+        const auto           kernel = derived().kernel(input.cell_stress);
+        const double        *u      = input.u;
+        const double         inv_dt = damped ? dashpot.inverse_dt(input) : 0.0;
+        for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+          {
+            const std::size_t m = 6 * std::size_t(minus[i]),
+                              p = 6 * std::size_t(plus[i]);
+            kernel(i, u + m, u + p, force + m, force + p);
+            if constexpr (damped > 0)
+              dashpot.template add_interface_forces<damped == 2>(
+                i, u + m, u + p, force + m, force + p, inv_dt, input.dt);
+          }
       }
     };
 

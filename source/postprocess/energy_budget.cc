@@ -2,6 +2,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <fracas/base/atomic_file.h>
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
 #include <fracas/core/constant_strain.h>
@@ -137,11 +138,13 @@ namespace fracas::postprocess
       initial = measure(view);
       if (Utilities::MPI::this_mpi_process(view.communicator()) != 0)
         return;
-      std::ofstream out(view.output_directory() + "/energy.csv");
+      base::AtomicFile file(view.output_directory() + "/energy.csv");
+      std::ofstream   &out = file.stream();
       out << "t";
       for (const char *name : term_names)
         out << ',' << name;
       out << ",residual,rel_residual,eta_r,Dc_eff\n";
+      file.commit();
     }
 
     std::string
@@ -199,12 +202,13 @@ namespace fracas::postprocess
     {
       if (Utilities::MPI::this_mpi_process(view.communicator()) != 0)
         return;
-      std::ofstream out(view.output_directory() + "/energy.csv", std::ios::app);
+      std::ostringstream out;
       out << std::setprecision(16) << view.time();
       for (const double value : t)
         out << ',' << value;
       out << ',' << residual << ',' << relative << ',' << eta << ',' << dc_eff
           << '\n';
+      base::append_rows(view.output_directory() + "/energy.csv", out.str());
     }
 
     /// Every term at the current step, summed over the ranks (not yet

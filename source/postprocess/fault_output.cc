@@ -2,6 +2,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <fracas/base/atomic_file.h>
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
 #include <fracas/postprocess/interface.h>
@@ -150,10 +151,10 @@ namespace fracas::postprocess
       if (rank == 0)
         {
           std::filesystem::create_directories(dir);
-          std::ofstream(dir + "/receivers.csv")
-            << "t,x,slip,slip_rate,shear_traction,normal_traction\n";
+          write_header(dir + "/receivers.csv",
+                       "t,x,slip,slip_rate,shear_traction,normal_traction\n");
           if (field_interval > 0)
-            std::ofstream(dir + "/slip_rate_xt.csv") << "t,x,slip_rate\n";
+            write_header(dir + "/slip_rate_xt.csv", "t,x,slip_rate\n");
         }
       next_field = 0;
       after_step(view);
@@ -263,8 +264,11 @@ namespace fracas::postprocess
         return 1 + std::size_t(std::find(names.begin(), names.end(), name) -
                                names.begin());
       };
-      std::ofstream times(dir + "/rupture_time.csv"),
-        slip(dir + "/final_slip.csv"), state(dir + "/point_state.csv");
+      base::AtomicFile times_file(dir + "/rupture_time.csv"),
+        slip_file(dir + "/final_slip.csv"),
+        state_file(dir + "/point_state.csv");
+      std::ofstream &times = times_file.stream(), &slip = slip_file.stream(),
+                    &state = state_file.stream();
       times << "x,t_peak_strength,t_slip_rate\n" << std::setprecision(10);
       slip << "x,slip\n" << std::setprecision(10);
       state << "x" << std::setprecision(10);
@@ -278,6 +282,9 @@ namespace fracas::postprocess
           for (std::size_t c = 0; c < width; ++c)
             state << r[c] << (c + 1 < width ? "," : "\n");
         }
+      times_file.commit();
+      slip_file.commit();
+      state_file.commit();
     }
 
   private:
@@ -305,11 +312,20 @@ namespace fracas::postprocess
         for (std::size_t k = 0; k + width <= part.size(); k += width)
           sorted.emplace_back(part.begin() + k, part.begin() + k + width);
       std::sort(sorted.begin(), sorted.end());
-      std::ofstream out(dir + name, std::ios::app);
+      std::ostringstream out;
       out << std::setprecision(10);
       for (const auto &r : sorted)
         for (unsigned int c = 0; c < width; ++c)
           out << r[c] << (c + 1 < width ? "," : "\n");
+      base::append_rows(dir + name, out.str());
+    }
+
+    static void
+    write_header(const std::string &name, const std::string &header)
+    {
+      base::AtomicFile file(name);
+      file.stream() << header;
+      file.commit();
     }
 
     std::vector<double> receiver_x;

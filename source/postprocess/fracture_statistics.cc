@@ -2,6 +2,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <fracas/base/atomic_file.h>
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
 #include <fracas/postprocess/fractures.h>
@@ -166,7 +167,9 @@ namespace fracas::postprocess
       double       all_planes = 0;
       for (const double p : planes)
         all_planes += p;
-      std::ofstream out(view.output_directory() + "/fracture_orientation.csv");
+      base::AtomicFile file(view.output_directory() +
+                            "/fracture_orientation.csv");
+      std::ofstream   &out = file.stream();
       out
         << "angle_min_deg,angle_max_deg,tensile,shear,mixed,all_fractures,potential_planes\n"
         << std::setprecision(8);
@@ -179,6 +182,7 @@ namespace fracas::postprocess
               << (s.bins[0][b] + s.bins[1][b] + s.bins[2][b]) * norm << ","
               << (all_planes > 0 ? planes[b] / all_planes : 0) << "\n";
         }
+      file.commit();
     }
 
   private:

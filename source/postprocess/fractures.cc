@@ -2,6 +2,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <fracas/base/atomic_file.h>
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
 #include <fracas/postprocess/fractures.h>
@@ -205,12 +206,14 @@ namespace fracas::postprocess
         for (std::size_t k = 0; k + n_columns <= part.size(); k += n_columns)
           sorted.emplace_back(part.begin() + k, part.begin() + k + n_columns);
       std::sort(sorted.begin(), sorted.end());
-      std::ofstream out(view.output_directory() + "/fractures.csv");
+      base::AtomicFile file(view.output_directory() + "/fractures.csv");
+      std::ofstream   &out = file.stream();
       out << "x0,y0,x1,y1,length,D,D_T,t_activation,slip,opening,G_I,G_II\n"
           << std::setprecision(10);
       for (const auto &r : sorted)
         for (std::size_t c = 0; c < r.size(); ++c)
           out << r[c] << (c + 1 < r.size() ? "," : "\n");
+      file.commit();
     }
 
   private:
@@ -258,6 +261,8 @@ namespace fracas::postprocess
       const std::string dir = view.output_directory() + "/vtu/";
       piece.write(dir + base.str() + "." + std::to_string(rank) + ".vtu",
                   view.time());
+      // The .pvtu and the .pvd list a step once every rank's piece is whole.
+      MPI_Barrier(comm);
       if (rank != 0)
         return;
       std::vector<std::string> pieces;

@@ -2,6 +2,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <fracas/base/atomic_file.h>
 #include <fracas/base/input_error.h>
 #include <fracas/base/mpi_tools.h>
 #include <fracas/base/parameters.h>
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <sstream>
 
 namespace fracas::postprocess
 {
@@ -98,7 +100,9 @@ namespace fracas::postprocess
         {
           std::filesystem::create_directories(view.output_directory() +
                                               "/stations");
-          std::ofstream(file_name) << "t,station,x,y,ux,uy,vx,vy\n";
+          base::AtomicFile file(file_name);
+          file.stream() << "t,station,x,y,ux,uy,vx,vy\n";
+          file.commit();
         }
       record(view);
     }
@@ -172,11 +176,12 @@ namespace fracas::postprocess
         for (std::size_t k = 0; k + 8 <= part.size(); k += 8)
           rows.emplace_back(part.begin() + k, part.begin() + k + 8);
       std::sort(rows.begin(), rows.end());
-      std::ofstream out(file_name, std::ios::app);
+      std::ostringstream out;
       out << std::setprecision(15);
       for (const auto &r : rows)
         out << r[0] << "," << std::size_t(r[1]) << "," << r[2] << "," << r[3]
             << "," << r[4] << "," << r[5] << "," << r[6] << "," << r[7] << "\n";
+      base::append_rows(file_name, out.str());
     }
 
     std::vector<std::array<double, 2>> points;

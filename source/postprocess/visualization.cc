@@ -84,6 +84,8 @@ namespace fracas::postprocess
     const std::string base = numbered("solution", counter);
     const std::string dir  = view.output_directory() + "/vtu/";
     piece.write(dir + base + "." + std::to_string(rank) + ".vtu", view.time());
+    // The .pvtu and the .pvd list a step once every rank's piece is whole.
+    MPI_Barrier(comm);
     if (rank == 0)
       {
         std::vector<std::string> pieces;

@@ -1,3 +1,4 @@
+#include <fracas/base/atomic_file.h>
 #include <fracas/postprocess/vtu_writer.h>
 
 #include <cstring>
@@ -115,9 +116,8 @@ namespace fracas::postprocess
   void
   VtuPiece::write(const std::string &file_name, const double time) const
   {
-    std::ofstream out(file_name, std::ios::binary);
-    if (!out)
-      throw std::runtime_error("Cannot write <" + file_name + ">.");
+    base::AtomicFile          file(file_name, std::ios::binary);
+    std::ofstream            &out = file.stream();
     std::vector<std::int64_t> connectivity(nodes * n_cells), offsets(n_cells);
     // VTK_TRIANGLE (5) or VTK_LINE (3)
     std::vector<std::uint8_t> types(n_cells, nodes == 3 ? 5 : 3);
@@ -146,6 +146,7 @@ namespace fracas::postprocess
     for (std::size_t k = 0; k < cell_names.size(); ++k)
       write_data_array(out, "Float32", cell_names[k], 1, cell_data[k]);
     out << "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+    file.commit();
   }
 
   void
@@ -153,9 +154,8 @@ namespace fracas::postprocess
              const std::vector<std::string> &pieces,
              const VtuPiece                 &layout)
   {
-    std::ofstream out(file_name);
-    if (!out)
-      throw std::runtime_error("Cannot write <" + file_name + ">.");
+    base::AtomicFile file(file_name);
+    std::ofstream   &out = file.stream();
     out
       << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" "
       << header_attributes << ">\n<PUnstructuredGrid GhostLevel=\"0\">\n"
@@ -172,26 +172,23 @@ namespace fracas::postprocess
     for (const std::string &piece : pieces)
       out << "<Piece Source=\"" << piece << "\"/>\n";
     out << "</PUnstructuredGrid>\n</VTKFile>\n";
+    file.commit();
   }
 
   void
   write_pvd(const std::string                                 &file_name,
             const std::vector<std::pair<double, std::string>> &records)
   {
-    const std::string temporary = file_name + ".tmp";
-    {
-      std::ofstream out(temporary);
-      if (!out)
-        throw std::runtime_error("Cannot write <" + file_name + ">.");
-      out
-        << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
-           "byte_order=\"LittleEndian\">\n<Collection>\n";
-      out << std::setprecision(12);
-      for (const auto &[time, file] : records)
-        out << "<DataSet timestep=\"" << time
-            << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
-      out << "</Collection>\n</VTKFile>\n";
-    }
-    std::rename(temporary.c_str(), file_name.c_str());
+    base::AtomicFile file(file_name);
+    std::ofstream   &out = file.stream();
+    out
+      << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+         "byte_order=\"LittleEndian\">\n<Collection>\n";
+    out << std::setprecision(12);
+    for (const auto &[time, name] : records)
+      out << "<DataSet timestep=\"" << time
+          << "\" group=\"\" part=\"0\" file=\"" << name << "\"/>\n";
+    out << "</Collection>\n</VTKFile>\n";
+    file.commit();
   }
 } // namespace fracas::postprocess

@@ -35,6 +35,7 @@ namespace fracas
     last(const std::string &column) const;
 
   private:
+    std::string                                 name; ///< the file's
     std::ofstream                               file;
     std::vector<std::string>                    header;
     std::vector<std::pair<std::string, double>> row;

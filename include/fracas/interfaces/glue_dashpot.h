@@ -66,16 +66,98 @@ namespace fracas::interfaces
       work.assign(n, 0.0);
     }
 
+    /// 1 / dt of this step's relative velocities (0 on the first step,
+    /// which has no previous jump); call finish_step() after the batch.
+    double
+    inverse_dt(const ForceInput &input) const
+    {
+      return started ? 1.0 / input.dt : 0.0;
+    }
+
+    void
+    finish_step()
+    {
+      started = true;
+    }
+
+    /// Adds the dashpot forces of interface i to its cells' forces fm, fp
+    /// (um, up their displacements): one interface of the glue's batch loop,
+    /// fused with its springs (the interface's data is read once).
+    template <bool account>
+    void
+    add_interface_forces(const std::uint32_t i,
+                         const double       *um,
+                         const double       *up,
+                         double             *fm,
+                         double             *fp,
+                         const double        inv_dt,
+                         const double        dt)
+    {
+      const std::size_t   b     = i - batch.begin;
+      const std::uint8_t *nodes = &data->interfaces.nodes[4 * std::size_t(i)];
+      double              r[4];
+      for (unsigned int k = 0; k < 2; ++k)
+        for (unsigned int d = 0; d < 2; ++d)
+          {
+            const double jump = up[2 * nodes[2 + k] + d] - um[2 * nodes[k] + d];
+            double      &last = previous_jump[4 * b + 2 * k + d];
+            r[2 * k + d]      = (jump - last) * inv_dt;
+            last              = jump;
+          }
+      double f[4];
+      nodal_forces(i, r, f);
+      apply(nodes, f, fm, fp);
+      if constexpr (account)
+        {
+          double before[4];
+          nodal_forces(i, &rate[4 * b], before);
+          double sum = 0;
+          for (unsigned int k = 0; k < 4; ++k)
+            {
+              sum += (before[k] + f[k]) * r[k];
+              rate[4 * b + k] = r[k];
+            }
+          work[b] += 0.5 * dt * sum;
+        }
+    }
+
+    /// The dashpot forces of the whole batch in a loop of their own (for a
+    /// glue law that does not fuse them into its springs' loop).
     void
     add_forces(const ForceInput &input, double *force)
     {
       if (!active())
         return;
-      if (accounting)
-        run<true>(input, force);
-      else
-        run<false>(input, force);
-      started = true;
+      const core::Interfaces &in     = data->interfaces;
+      const double            inv_dt = inverse_dt(input);
+      for (std::uint32_t i = batch.begin; i < batch.end; ++i)
+        {
+          const std::size_t m = 6 * std::size_t(in.cell_minus[i]),
+                            p = 6 * std::size_t(in.cell_plus[i]);
+          if (accounting)
+            add_interface_forces<true>(i,
+                                       input.u + m,
+                                       input.u + p,
+                                       force + m,
+                                       force + p,
+                                       inv_dt,
+                                       input.dt);
+          else
+            add_interface_forces<false>(i,
+                                        input.u + m,
+                                        input.u + p,
+                                        force + m,
+                                        force + p,
+                                        inv_dt,
+                                        input.dt);
+        }
+      finish_step();
+    }
+
+    bool
+    accounting_on() const
+    {
+      return accounting;
     }
 
     /// The dashpot on velocities vm, vp (6 per cell): for the probed damping
@@ -167,48 +249,6 @@ namespace fracas::interfaces
             fm[2 * nodes[k] + d] += f[2 * k + d];
             fp[2 * nodes[2 + k] + d] -= f[2 * k + d];
           }
-    }
-
-    template <bool account>
-    void
-    run(const ForceInput &input, double *force)
-    {
-      const core::Interfaces &in     = data->interfaces;
-      const double            inv_dt = started ? 1.0 / input.dt : 0.0;
-      for (std::uint32_t i = batch.begin; i < batch.end; ++i)
-        {
-          const std::size_t   b     = i - batch.begin;
-          const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
-          double             *fm    = force + 6 * std::size_t(in.cell_minus[i]);
-          double             *fp    = force + 6 * std::size_t(in.cell_plus[i]);
-          const double       *um = input.u + 6 * std::size_t(in.cell_minus[i]);
-          const double       *up = input.u + 6 * std::size_t(in.cell_plus[i]);
-          double              r[4];
-          for (unsigned int k = 0; k < 2; ++k)
-            for (unsigned int d = 0; d < 2; ++d)
-              {
-                const double jump =
-                  up[2 * nodes[2 + k] + d] - um[2 * nodes[k] + d];
-                double &last = previous_jump[4 * b + 2 * k + d];
-                r[2 * k + d] = (jump - last) * inv_dt;
-                last         = jump;
-              }
-          double f[4];
-          nodal_forces(i, r, f);
-          apply(nodes, f, fm, fp);
-          if constexpr (account)
-            {
-              double before[4];
-              nodal_forces(i, &rate[4 * b], before);
-              double sum = 0;
-              for (unsigned int k = 0; k < 4; ++k)
-                {
-                  sum += (before[k] + f[k]) * r[k];
-                  rate[4 * b + k] = r[k];
-                }
-              work[b] += 0.5 * input.dt * sum;
-            }
-        }
     }
 
     const core::OfflineData *data = nullptr;
