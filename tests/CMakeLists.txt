@@ -507,6 +507,34 @@ fracas_check(damage/mesh-dependency-fails-at-band-edge damage/band-limited-run $
 fracas_check(damage/band-limited-energy-budget damage/band-limited-run ${BUDGET}
   output-band-limited --max-rel-residual 0.01 --positive EG_off,EH_off --cohesive 1e4,1e4)
 
+# The no-damage twin's classes: glue (Breakable law = none, the
+# case study's no-damage scenes) and breakable interfaces that cannot break
+# (cohesion 1e12 Pa, the damage scene's classes) are the same springs and
+# dashpot, so the two twins' rupture times agree to rounding (measured
+# 1e-9 s, the file's precision, at 301 points; bound 1e-8 s) and their final
+# slip to 1e-6. Softer cohesive springs (elastic loading factor 50 for 100)
+# must fail the comparison. h = 0.2 R_0, 12 R_0 / c_s, no bulk damping,
+# dashpot beta = 3.
+set(TWIN_CLASSES ${LOW_RESOLUTION} --set "Mesh/Rectangle/Fault element size=0.2" --set "Time/End time=12*R0/cs"
+  --set "Mesh/Rectangle/Band half-width=2" --set "Interfaces/Breakable region=abs(y) < 2*R0 & abs(x) < 28*R0"
+  --set "Postprocessors/List of postprocessors=fault" --set "Damping/Viscous fraction=0"
+  --set "Interfaces/Dashpot fraction=3")
+set(UNBREAKABLE --set "Interfaces/cohesive/Tensile strength=1e12" --set "Interfaces/cohesive/Shear strength=1e12")
+fracas_run(damage/twin-glue-run output-twin-glue ${FRACAS} ${TWIN_CLASSES} --set "Interfaces/Breakable law=none"
+  --output output-twin-glue)
+fracas_run(damage/twin-unbreakable-run output-twin-unbreakable ${FRACAS} ${TWIN_CLASSES} ${UNBREAKABLE}
+  --output output-twin-unbreakable)
+fracas_run(damage/twin-unbreakable-soft-run output-twin-unbreakable-soft ${FRACAS} ${TWIN_CLASSES} ${UNBREAKABLE}
+  --set "Interfaces/cohesive/Elastic loading factor=50" --output output-twin-unbreakable-soft)
+set(TWINS "damage/twin-glue-run;damage/twin-unbreakable-run")
+fracas_check(damage/twin-glue-equals-unbreakable-rupture-times "${TWINS}" ${CHECK} same-csv --atol 1e-8
+  output-twin-glue/fault/rupture_time.csv output-twin-unbreakable/fault/rupture_time.csv)
+fracas_check(damage/twin-glue-equals-unbreakable-slip "${TWINS}" ${CHECK} same-csv --rtol 1e-6
+  output-twin-glue/fault/final_slip.csv output-twin-unbreakable/fault/final_slip.csv)
+fracas_check(damage/twin-softer-springs-differ "damage/twin-glue-run;damage/twin-unbreakable-soft-run"
+  ${CHECK} expect-failure --pattern "all values agree" -- ${CHECK} same-csv --atol 1e-8
+  output-twin-glue/fault/rupture_time.csv output-twin-unbreakable-soft/fault/rupture_time.csv)
+
 # Hard cases stay finite (each ~10 s): the low-resolution case at h = 0.2 R_0
 # (breakable band 2 R_0) over 20 R_0 / c_s with S = 1.5 and 2.0 and a step nucleation patch (the
 # paper's failure case), stiff contact (1000 E / h), dt at 0.99 of the bound,
