@@ -137,6 +137,22 @@ fracas_check(mpi/column-bound-fails-on-nan-row mpi/run-1-rank ${CHECK} expect-fa
   --pattern "max_speed: .* rows, 1 not finite" -- ${PERTURB} output-ranks-1 perturbed-nan-speed nan-row
   statistics.csv:max_speed --next ${CHECK} column-bound --columns max_speed --use-max --rtol 1e12 perturbed-nan-speed)
 
+# --- claims ---------------------------------------------------------------------
+# Every figure README.md quotes with a `<!-- figure: BENCH/NAME -->` mark is
+# the value in benchmarks/BENCH/results/figures.txt, rounded as printed
+# (tests/claims_check.py); a README number that differs, or a mark whose
+# file or figure is gone, fails. A copy of README.md with one figure changed
+# must fail.
+set(CLAIMS ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/claims_check.py ${PROJECT_SOURCE_DIR})
+fracas_test(docs/readme-figures-match-results ${CLAIMS} ${PROJECT_SOURCE_DIR}/README.md
+  ${PROJECT_SOURCE_DIR}/prm/README.md)
+fracas_test(docs/changed-readme-figure-fails ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}/README.md
+  -DCOPY=${CMAKE_CURRENT_BINARY_DIR}/README-changed.md -P ${CMAKE_CURRENT_SOURCE_DIR}/change_a_figure.cmake)
+fracas_test(docs/changed-readme-figure-check ${CHECK} expect-failure --pattern "says .* is" --
+  ${CLAIMS} ${CMAKE_CURRENT_BINARY_DIR}/README-changed.md)
+set_tests_properties(docs/changed-readme-figure-fails PROPERTIES FIXTURES_SETUP docs/changed-readme)
+set_tests_properties(docs/changed-readme-figure-check PROPERTIES FIXTURES_REQUIRED docs/changed-readme)
+
 # --- output --------------------------------------------------------------------
 fracas_test(output/vtu-pvtu-pvd-1-rank ${CHECK} output --dir output-vtu-1 --cells 1444 --steps 6 --ranks 1 --
   ${FRACAS} ${SMALL} --output output-vtu-1)
