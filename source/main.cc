@@ -49,7 +49,10 @@ namespace
             fracas::TimeLoop simulator(MPI_COMM_WORLD);
             simulator.parse_parameters(prm);
             simulator.run();
-            return 0;
+            // Stopped by a signal: the shell's convention 128 + signal.
+            return simulator.stopped_by_signal() ?
+                     128 + simulator.stopped_by_signal() :
+                     0;
           }
       }
     return 0;

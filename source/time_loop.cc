@@ -4,6 +4,7 @@
 #include <fracas/base/input_error.h>
 #include <fracas/base/mpi_tools.h>
 #include <fracas/base/parameters.h>
+#include <fracas/base/stop_signal.h>
 #include <fracas/core/offline_data_builder.h>
 #include <fracas/time_loop.h>
 
@@ -348,18 +349,22 @@ namespace fracas
         // No barrier, timer scope or allocation per step: the steps are
         // timed by the clock around the loop.
         double step_seconds = 0;
+        base::install_stop_handlers();
         while (!integrator->finished())
           {
             const double start = wall_clock();
             integrator->step();
             step_seconds += wall_clock() - start;
             postprocessors.after_step(*view);
-            if (due() || integrator->finished())
+            const bool stop = stop_agreed();
+            if (due() || integrator->finished() || stop)
               {
                 output();
                 while (due())
                   next_output += (interval > 0 ? interval : dt);
               }
+            if (stop)
+              break;
           }
         const double loop_seconds = wall_clock() - loop_wall_start;
         postprocessors.finalize(*view);
@@ -367,6 +372,13 @@ namespace fracas
         pcout << std::setprecision(4)
               << "Time steps: " << integrator->step_number() << " in "
               << step_seconds << " s wall (rank 0)\n";
+        if (stopped_by != 0)
+          pcout << "Stopped by signal " << stopped_by
+                << " at t = " << integrator->time() << " s (step "
+                << integrator->step_number()
+                << "): the outputs are this step's (no checkpoint is written "
+                   "yet)."
+                << std::endl;
       }
     catch (const InputError &)
       {
@@ -376,6 +388,17 @@ namespace fracas
         throw;
       }
     timer->print_wall_time_statistics(comm);
+  }
+
+  bool
+  TimeLoop::stop_agreed()
+  {
+    // Every 16 steps: one small reduction, so that every rank stops at the
+    // same step (mpirun forwards the signal to each rank at its own time).
+    if (integrator->step_number() % 16 != 0)
+      return false;
+    stopped_by = Utilities::MPI::max(base::stop_signal(), comm);
+    return stopped_by != 0;
   }
 
   void

@@ -597,14 +597,16 @@ def outputs_parse(args):
 
 
 def killed_run_parses(args, command):
-    """Start a run, send it SIGTERM once its PVD lists --steps outputs (it
-    writes at every step, so the signal lands while it writes), and check
-    that every file it left parses."""
+    """Start a run, send it SIGTERM (it stops at a step it names, writing
+    that step's output and the end-of-run files) or SIGKILL (it dies where it
+    is) once its PVD lists --steps outputs (it writes at every step, so a kill
+    lands while it writes), and check that every file it left parses."""
     import shutil
     import signal
     import time
     shutil.rmtree(args.dir, ignore_errors=True)
-    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    log = open(args.dir.rstrip("/") + ".log", "w")
+    process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT)
     pvd = os.path.join(args.dir, args.pvd)
     start, listed = time.monotonic(), 0
     try:
@@ -617,13 +619,18 @@ def killed_run_parses(args, command):
                 break
             time.sleep(0.05)
         alive = process.poll() is None
-        process.send_signal(signal.SIGTERM)
+        process.send_signal(signal.SIGKILL if args.signal == "KILL" else signal.SIGTERM)
         code = process.wait(timeout=60)
     finally:
         if process.poll() is None:
             process.kill()
     check(alive and listed >= args.steps, f"the run was alive with {listed} outputs listed when signalled")
-    print(f"run ended with {code} after SIGTERM")
+    log.close()
+    print(f"run ended with {code} after SIG{args.signal}")
+    if args.signal == "TERM":
+        stopped = re.search(r"^Stopped by signal 15 at t = .*$", open(log.name).read(), re.M)
+        check(stopped is not None, "the run stopped at a step it named and wrote that step's output"
+              + (f" (<{stopped.group(0)}>)" if stopped else ""))
     try:
         n_csv, n_rows, n_sets = parse_every_output(args.dir)
     except ET.ParseError as error:
@@ -753,6 +760,7 @@ def main():
     parser.add_argument("--over")
     parser.add_argument("--timeout", type=float, default=60)
     parser.add_argument("--pvd", default="solution.pvd")
+    parser.add_argument("--signal", choices=["TERM", "KILL"], default="TERM")
     parser.add_argument("--min-files", type=int, default=1)
     parser.add_argument("--plate-mode", choices=["one", "two"])
     parser.add_argument("--end-time", type=float)

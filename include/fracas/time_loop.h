@@ -47,6 +47,13 @@ namespace fracas
     void
     run();
 
+    /// The signal (SIGTERM, SIGINT) that stopped run() early, 0 if none.
+    int
+    stopped_by_signal() const
+    {
+      return stopped_by;
+    }
+
   private:
     void
     setup();
@@ -60,6 +67,9 @@ namespace fracas
     output();
     void
     print_figures(double loop_seconds) const;
+    /// Whether a stop signal reached any rank (checked every 16 steps).
+    bool
+    stop_agreed();
 
     MPI_Comm                                   comm;
     dealii::ConditionalOStream                 pcout;
@@ -85,6 +95,7 @@ namespace fracas
     std::unique_ptr<postprocess::View>        view;
     std::unique_ptr<dealii::TimerOutput>      timer;
     double                                    loop_wall_start = 0;
+    int                                       stopped_by      = 0;
   };
 } // namespace fracas
 
