@@ -293,6 +293,21 @@ def same_csv(args):
         check(worst <= args.rtol, f"all columns agree to {args.rtol} of their largest value (worst {worst:.3g})")
 
 
+NEWLINE = b"\n"
+
+
+def same_bytes(args):
+    """Two files are byte for byte the same (and not empty)."""
+    a, b = (open(name, "rb").read() for name in args.dirs)
+    first = next((k for k, (x, y) in enumerate(zip(a, b)) if x != y), None)
+    if first is None and len(a) != len(b):
+        first = min(len(a), len(b))
+    rows = a.count(NEWLINE)
+    check(rows > 1, f"{args.dirs[0]} has {rows} rows")
+    where = "" if first is None else f" (they differ from byte {first}, row {a[:first].count(NEWLINE) + 1})"
+    check(first is None, f"{args.dirs[0]} and {args.dirs[1]} are identical" + where)
+
+
 def run_clean(args, command):
     """Removes the output directory, then runs the command (its output shown)."""
     import shutil
@@ -791,6 +806,7 @@ def main():
         "topology-same": lambda: topology_same(args, commands),
         "same-statistics": lambda: same_statistics(args),
         "same-csv": lambda: same_csv(args),
+        "same-bytes": lambda: same_bytes(args),
         "run": lambda: run_clean(args, command),
         "expect-failure": lambda: expect_failure(args, commands),
         "front": lambda: front(args),

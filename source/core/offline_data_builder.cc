@@ -1,3 +1,4 @@
+#include <deal.II/base/mpi.h>
 #include <deal.II/grid/tria.h>
 
 #include <fracas/core/offline_data_builder.h>
@@ -65,6 +66,12 @@ namespace fracas::core
       std::array<std::uint8_t, 4> nodes;
       double                      nx, ny, length;
       std::uint8_t                owned;
+      /// The canonical order (every rank's the same): a Morton key of the
+      /// edge's centre on the whole mesh's bounding box, then the global
+      /// indices of the minus and plus cells.
+      std::uint64_t                    key = 0;
+      double                           centre[2];
+      dealii::types::global_cell_index global_minus, global_plus;
     };
 
     /// Orders cells: owned first (iterator order), then ghost face neighbours
@@ -189,6 +196,10 @@ namespace fracas::core
       const unsigned int  a = face->vertex_index(0), b = face->vertex_index(1);
       RawInterface        r;
       const auto          centre = face->center();
+      r.global_minus             = minus->global_active_cell_index();
+      r.centre[0]                = centre[0];
+      r.centre[1]                = centre[1];
+      r.global_plus              = plus->global_active_cell_index();
       r.on_fault                 = face->manifold_id() == mesh::face_tag::fault;
       r.kind                     = classify(r.on_fault, centre[0], centre[1]);
       r.on_energy_surface =
@@ -211,16 +222,51 @@ namespace fracas::core
       return r;
     }
 
+    /// The Morton keys of the edges' centres on the bounding box of every
+    /// rank's cells (the same box, hence the same key, on every partition).
+    void
+    set_canonical_keys(const parallel::fullydistributed::Triangulation<2> &tria,
+                       std::vector<RawInterface>                          &raw)
+    {
+      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+      for (const auto &cell : tria.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int v : cell->vertex_indices())
+            for (unsigned int d = 0; d < 2; ++d)
+              {
+                lo[d] = std::min(lo[d], cell->vertex(v)[d]);
+                hi[d] = std::max(hi[d], cell->vertex(v)[d]);
+              }
+      const MPI_Comm comm = tria.get_communicator();
+      for (unsigned int d = 0; d < 2; ++d)
+        {
+          lo[d] = Utilities::MPI::min(lo[d], comm);
+          hi[d] = Utilities::MPI::max(hi[d], comm);
+        }
+      const double scale = double((1u << 21) - 1) /
+                           std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
+      for (RawInterface &r : raw)
+        r.key = morton_key(std::uint32_t((r.centre[0] - lo[0]) * scale),
+                           std::uint32_t((r.centre[1] - lo[1]) * scale));
+    }
+
+    /**
+     * Sorts the interfaces by class, then in an order every partition shares
+     * (RawInterface::key): a cell's forces then add up its interfaces in the
+     * same order on any number of ranks, so that a run is bit for bit the
+     * same on 1, 2 or 3 ranks (damage networks are chaotic: a rounding
+     * difference grows into another network). The Morton key keeps
+     * neighbouring edges near in memory.
+     */
     void
     fill_interfaces(Interfaces                &out,
                     std::vector<RawInterface> &raw,
                     const Cells               &cells)
     {
-      std::stable_sort(raw.begin(),
-                       raw.end(),
-                       [](const auto &a, const auto &b) {
-                         return a.kind < b.kind;
-                       });
+      std::sort(raw.begin(), raw.end(), [](const auto &a, const auto &b) {
+        return std::tie(a.kind, a.key, a.global_minus, a.global_plus) <
+               std::tie(b.kind, b.key, b.global_minus, b.global_plus);
+      });
       out.begin.fill(0);
       for (const auto &r : raw)
         {
@@ -324,6 +370,7 @@ namespace fracas::core
             continue;
           raw.push_back(make_interface(cell, f, neighbour, index, classify));
         }
+    set_canonical_keys(tria, raw);
     fill_interfaces(data.interfaces, raw, data.cells);
     data.ghosts = make_ghost_plan(ordered, data.cells);
     return data;
