@@ -735,3 +735,16 @@ fracas_check(interfaces/bulk-damping-fails-plane-s-wave
   "interfaces/plane-s-undamped-run;interfaces/plane-s-bulk-damped-run" ${CHECK} expect-failure
   --pattern "peak .u_y. within 1 %" --
   ${DASHPOT_CHECK} plane-wave output-plane-s-long-bulk --reference output-plane-s-long-0 --station 0 --max-loss 0.01)
+
+# --- suite time -------------------------------------------------------------------
+# The long physics runs (each 2-7 minutes on 2 ranks, together about 20 of
+# the suite's minutes) and the checks that read them carry the label `long':
+# CI and the README's test command leave them out (`ctest -LE long', about
+# 8 minutes on 2 cores); `ctest -L long' or benchmarks/long-tests/run runs
+# them, and its results hold their last outcome.
+set_tests_properties(
+  damage/low-resolution-2km-run damage/low-resolution-2km-twin-run damage/low-resolution-2km
+  damage/low-resolution-2km-other-mesh-run damage/mesh-dependency
+  damage/band-limited-run damage/mesh-dependency-fails-at-band-edge damage/band-limited-energy-budget
+  PROPERTIES LABELS long)
+
