@@ -81,6 +81,8 @@ namespace fracas
     source.parse(prm);
     time_parameters = core::TimeSection::parse(prm, constants);
     postprocessors.parse_parameters(prm, constants);
+    postprocessors.check_required_laws(interfaces.has_fault_law(),
+                                       interfaces.has_breakable_law());
   }
 
   void

@@ -63,6 +63,12 @@ bad_input(set-out-of-range "=3: The string <3> does not match the given pattern 
 bad_input(set-bad-selection "=sphere: The string <sphere> does not match the given pattern <.Selection rectangle.file"
   --validate ${SMALL} --set "Mesh/Source=sphere")
 bad_input(set-malformed "--set expects \"Section/Sub/key=value\", got" --validate ${SMALL} --set "Time/End time")
+# --validate also checks what a postprocessor needs (before, these failed
+# only at run time, after the mesh was built).
+bad_input(validate-fault-output-without-fault-law "`fault' needs Interfaces/Fault law"
+  --validate ${SMALL} --set "Postprocessors/List of postprocessors=fault")
+bad_input(validate-fractures-without-breakable-law "`fractures' needs Interfaces/Breakable law"
+  --validate ${SMALL} --set "Postprocessors/List of postprocessors=energy, fractures")
 bad_input(unknown-postprocessor "=visualisation: The string <visualisation> does not match the given pattern <.MultipleSelection"
   --validate ${SMALL} --set "Postprocessors/List of postprocessors=visualisation")
 bad_input(negative-density "=-2700: The string <-2700> does not match the given pattern <.Double 0.001"

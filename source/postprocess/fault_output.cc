@@ -93,6 +93,12 @@ namespace fracas::postprocess
   class FaultOutput : public Interface
   {
   public:
+    std::vector<std::string>
+    required_laws() const override
+    {
+      return {"fault"};
+    }
+
     static void
     declare_parameters(ParameterHandler &prm)
     {

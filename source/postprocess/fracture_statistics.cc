@@ -61,6 +61,12 @@ namespace fracas::postprocess
   class FractureStatistics : public Interface
   {
   public:
+    std::vector<std::string>
+    required_laws() const override
+    {
+      return {"breakable"};
+    }
+
     static void
     declare_parameters(ParameterHandler &prm)
     {

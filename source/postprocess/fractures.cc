@@ -103,6 +103,12 @@ namespace fracas::postprocess
   class FractureOutput : public Interface
   {
   public:
+    std::vector<std::string>
+    required_laws() const override
+    {
+      return {"breakable"};
+    }
+
     static void
     declare_parameters(ParameterHandler &prm)
     {

@@ -54,17 +54,34 @@ namespace fracas::postprocess
 
     prm.enter_subsection("Postprocessors");
     postprocessors.clear();
+    names.clear();
     for (const std::string &name :
          Utilities::split_string_list(prm.get("List of postprocessors")))
       {
         postprocessors.push_back(
           Registry::create(name, "Postprocessors/List of postprocessors"));
+        names.push_back(name);
         postprocessors.back()->set_constants(constants);
         prm.enter_subsection(name);
         postprocessors.back()->parse_parameters(prm);
         prm.leave_subsection();
       }
     prm.leave_subsection();
+  }
+
+  void
+  Manager::check_required_laws(const bool has_fault_law,
+                               const bool has_breakable_law) const
+  {
+    for (std::size_t k = 0; k < postprocessors.size(); ++k)
+      for (const std::string &law : postprocessors[k]->required_laws())
+        {
+          const bool fault = law == "fault";
+          require(fault ? has_fault_law : has_breakable_law,
+                  "Postprocessors/List of postprocessors: `" + names[k] +
+                    "' needs Interfaces/" +
+                    (fault ? "Fault law" : "Breakable law") + " (not `none').");
+        }
   }
 
   bool

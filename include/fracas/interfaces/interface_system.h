@@ -109,6 +109,19 @@ namespace fracas::interfaces
       return laws[static_cast<unsigned>(c)].get();
     }
 
+    /// Whether the scene selects a law for the class (known once the
+    /// parameters are read).
+    bool
+    has_fault_law() const
+    {
+      return fault_name != "none";
+    }
+    bool
+    has_breakable_law() const
+    {
+      return breakable_name != "none";
+    }
+
     /// Prints the counts per class and of the fault and S_0 edges.
     void
     print_summary(std::ostream &out, MPI_Comm communicator) const;

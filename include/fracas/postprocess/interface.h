@@ -9,6 +9,7 @@
 #include <fracas/postprocess/view.h>
 
 #include <string>
+#include <vector>
 
 namespace fracas::postprocess
 {
@@ -46,6 +47,14 @@ namespace fracas::postprocess
     initialize(const View &view)
     {
       (void)view;
+    }
+
+    /// The interface laws it reads, "fault" and/or "breakable": checked when
+    /// the parameters are read (so `fracas --validate` reports a missing one).
+    virtual std::vector<std::string>
+    required_laws() const
+    {
+      return {};
     }
 
     /// True if after_step() must be called at every time step.

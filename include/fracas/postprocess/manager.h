@@ -46,6 +46,11 @@ namespace fracas::postprocess
     bool
     needs_energy_accounting() const;
 
+    /// Fails (InputError naming the postprocessor) when a postprocessor needs
+    /// a fault or breakable law the scene does not have.
+    void
+    check_required_laws(bool has_fault_law, bool has_breakable_law) const;
+
     /// Creates the output directory and statistics.csv, initializes each
     /// postprocessor.
     void
@@ -66,8 +71,9 @@ namespace fracas::postprocess
     std::string                             directory       = "output";
     double                                  output_interval = 0.1;
     std::vector<std::unique_ptr<Interface>> postprocessors;
-    std::vector<Interface *>                every_step;
-    Statistics                              statistics;
+    std::vector<std::string> names; ///< as listed, one per postprocessor
+    std::vector<Interface *> every_step;
+    Statistics               statistics;
   };
 } // namespace fracas::postprocess
 
