@@ -662,12 +662,12 @@ budget_effect(dashpot-breakable "--positive;ER,E_dashpot" ${INNER_S0} --set "Int
   --set "Interfaces/cohesive/Shear strength=1e9" --set "Interfaces/cohesive/Static friction=0.6"
   --set "Interfaces/cohesive/Dynamic friction=0.2" --set "Interfaces/cohesive/Critical slip distance=1e-3")
 fracas_check(energy/fails-without-dashpot-term energy/dashpot-run ${CHECK} expect-failure
-  --pattern "relative residual at t = .* \\(bound" -- ${Python3_EXECUTABLE}
+  --pattern "relative residual .* in every row" -- ${Python3_EXECUTABLE}
   ${CMAKE_CURRENT_SOURCE_DIR}/perturb_output.py output-energy-dashpot perturbed-dashpot
   scale-column energy.csv:E_dashpot 0 --next ${BUDGET} perturbed-dashpot --max-rel-residual 1e-4)
 # The check fails when a term is missing or has the wrong sign.
 fracas_check(energy/fails-without-viscous-term energy/damping-run ${CHECK} expect-failure
-  --pattern "relative residual at t = .* \\(bound" -- ${Python3_EXECUTABLE}
+  --pattern "relative residual .* in every row" -- ${Python3_EXECUTABLE}
   ${CMAKE_CURRENT_SOURCE_DIR}/perturb_output.py output-energy-damping perturbed-viscous
   scale-column energy.csv:E_viscous 0 --next ${BUDGET} perturbed-viscous --max-rel-residual 1e-4)
 
@@ -692,7 +692,7 @@ function(budget_must_fail name pattern run column factor)
     scale-column energy.csv:${column} ${factor} --next ${BUDGET} perturbed-${name} ${ARGN})
 endfunction()
 budget_must_fail(half-fracture-energy "EG_on within 2 %" fault/tpv3-200m-1-rank EG_on 0.5 ${TPV3_ENERGY})
-budget_must_fail(heat-sign "relative residual at t = " fault/tpv3-200m-1-rank EH_on -1 --max-rel-residual 0.01)
+budget_must_fail(heat-sign "relative residual .* in every row" fault/tpv3-200m-1-rank EH_on -1 --max-rel-residual 0.01)
 budget_must_fail(radiated-twice "every term the same within" "fault/tpv3-200m-1-rank;fault/tpv3-200m-2-ranks"
   ER 2 --same-as output-tpv3-200m-2)
 # S_0 across the sliding fault (x = +-10 km): at the crossing vertex the

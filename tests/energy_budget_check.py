@@ -3,8 +3,9 @@
 
   energy_budget_check.py OUTPUT [options]
 
---max-rel-residual R   |rel_residual| <= R at the last row (the largest over
-                       the second half of the run is printed)
+--max-rel-residual R   the balance recomputed from the terms, over each row's
+                       largest term, <= R in every row (the code's own
+                       residual and scale are not used)
 --positive T1,T2       these terms are > 0 at the end (an effect adds its term)
 --zero T1,T2           these terms are exactly 0 in every row
 --fault-energy         E_G^on = 1/2 (tau_p - tau_r) D_c x (fault length that
@@ -67,20 +68,29 @@ def recomputed_residual(r):
     return sum(r[t] for t in LEFT) + r["dW"] + r["ES0"] - r["E_source"] - r["E_nucleation"]
 
 
+def own_scale(r):
+    """The check's own normalisation of a row: its largest term (the code's
+    rel_residual divides by a scale of its own; it is not used here)."""
+    return max(abs(r[t]) for t in LEFT + ["dW", "ES0", "E_source", "E_nucleation"])
+
+
 def residual_check(rows, bound):
+    """The balance recomputed from the terms in every row, over the row's
+    largest term. (The code's residual column is only compared with the same
+    sum, a consistency check of the file, not a check of the physics.)"""
     last = rows[-1]
-    # The code's scale: rel_residual = residual / scale.
-    scale = last["residual"] / last["rel_residual"] if last["rel_residual"] else abs(last["dW"] + last["ES0"])
     own = recomputed_residual(last)
-    check(abs(own - last["residual"]) <= 1e-9 * abs(scale),
-          f"the residual column is the balance of the terms ({own:.6e} against {last['residual']:.6e} J/m)")
-    relative = [abs(recomputed_residual(r) * last["rel_residual"] / last["residual"])
-                if last["residual"] else abs(r["rel_residual"]) for r in rows if r["t"] >= 0.5 * last["t"]]
-    print(f"figure: rel_residual_end: {own / scale:.3e} -")
-    print(f"figure: rel_residual_max_second_half: {max(relative):.3e} -")
+    check(abs(own - last["residual"]) <= 1e-9 * own_scale(last),
+          f"consistency: the residual column is the balance of the terms ({own:.6e} against "
+          f"{last['residual']:.6e} J/m)")
+    judged = [(abs(recomputed_residual(r)) / own_scale(r), r["t"]) for r in rows if own_scale(r) > 0]
+    check(len(judged) >= 2, f"{len(judged)} rows with energy to judge (of {len(rows)})")
+    worst, when = max(judged) if judged else (math.nan, math.nan)
+    print(f"figure: rel_residual_end: {own / own_scale(last):.3e} -")
+    print(f"figure: rel_residual_max: {worst:.3e} - (at t = {when:.4g} s, over {len(judged)} rows)")
     print(f"figure: input: {-(last['dW'] + last['ES0']) + last['E_source'] + last['E_nucleation']:.6e} J/m")
-    check(abs(own / scale) <= bound,
-          f"relative residual at t = {last['t']:.4g} s: {own / scale:.3e} (bound {bound:g})")
+    check(worst <= bound, f"relative residual (over each row's largest term) in every row: largest "
+          f"{worst:.3e} at t = {when:.4g} s (bound {bound:g})")
 
 
 def fault_check(args, rows):
