@@ -128,29 +128,10 @@ namespace fracas::interfaces
     {
       if (!active())
         return;
-      const core::Interfaces &in     = data->interfaces;
-      const double            inv_dt = inverse_dt(input);
-      for (std::uint32_t i = batch.begin; i < batch.end; ++i)
-        {
-          const std::size_t m = 6 * std::size_t(in.cell_minus[i]),
-                            p = 6 * std::size_t(in.cell_plus[i]);
-          if (accounting)
-            add_interface_forces<true>(i,
-                                       input.u + m,
-                                       input.u + p,
-                                       force + m,
-                                       force + p,
-                                       inv_dt,
-                                       input.dt);
-          else
-            add_interface_forces<false>(i,
-                                        input.u + m,
-                                        input.u + p,
-                                        force + m,
-                                        force + p,
-                                        inv_dt,
-                                        input.dt);
-        }
+      if (accounting)
+        add_batch_forces<true>(input, force);
+      else
+        add_batch_forces<false>(input, force);
       finish_step();
     }
 
@@ -222,6 +203,26 @@ namespace fracas::interfaces
     }
 
   private:
+    template <bool account>
+    void
+    add_batch_forces(const ForceInput &input, double *force)
+    {
+      const core::Interfaces &in     = data->interfaces;
+      const double            inv_dt = inverse_dt(input);
+      for (std::uint32_t i = batch.begin; i < batch.end; ++i)
+        {
+          const std::size_t m = 6 * std::size_t(in.cell_minus[i]),
+                            p = 6 * std::size_t(in.cell_plus[i]);
+          add_interface_forces<account>(i,
+                                        input.u + m,
+                                        input.u + p,
+                                        force + m,
+                                        force + p,
+                                        inv_dt,
+                                        input.dt);
+        }
+    }
+
     /// The forces on the minus side's node pair (x, y of a, then of b) from
     /// the relative velocities r at the pair (4 values).
     void
