@@ -157,10 +157,12 @@ namespace fracas::postprocess
       if (rank == 0)
         {
           std::filesystem::create_directories(dir);
-          write_header(dir + "/receivers.csv",
-                       "t,x,slip,slip_rate,shear_traction,normal_traction\n");
+          base::write_whole_file(
+            dir + "/receivers.csv",
+            "t,x,slip,slip_rate,shear_traction,normal_traction\n");
           if (field_interval > 0)
-            write_header(dir + "/slip_rate_xt.csv", "t,x,slip_rate\n");
+            base::write_whole_file(dir + "/slip_rate_xt.csv",
+                                   "t,x,slip_rate\n");
         }
       next_field = 0;
       after_step(view);
@@ -326,13 +328,6 @@ namespace fracas::postprocess
       base::append_rows(dir + name, out.str());
     }
 
-    static void
-    write_header(const std::string &name, const std::string &header)
-    {
-      base::AtomicFile file(name);
-      file.stream() << header;
-      file.commit();
-    }
 
     std::vector<double> receiver_x;
     unsigned int        every          = 1;

@@ -100,9 +100,7 @@ namespace fracas::postprocess
         {
           std::filesystem::create_directories(view.output_directory() +
                                               "/stations");
-          base::AtomicFile file(file_name);
-          file.stream() << "t,station,x,y,ux,uy,vx,vy\n";
-          file.commit();
+          base::write_whole_file(file_name, "t,station,x,y,ux,uy,vx,vy\n");
         }
       record(view);
     }

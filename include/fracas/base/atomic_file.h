@@ -63,6 +63,15 @@ namespace fracas::base
     bool          committed = false;
   };
 
+  /// Writes @p text as the whole file @p name (through an AtomicFile).
+  inline void
+  write_whole_file(const std::string &name, const std::string &text)
+  {
+    AtomicFile file(name);
+    file.stream() << text;
+    file.commit();
+  }
+
   /// Appends @p text (whole rows, each ending in '\n') to @p name with one
   /// write, so that a kill leaves whole rows only.
   void
