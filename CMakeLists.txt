@@ -52,6 +52,9 @@ add_library(fracas_lib SHARED ${FRACAS_DEALII_SOURCES})
 target_include_directories(fracas_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 deal_ii_setup_target(fracas_lib)
 target_link_libraries(fracas_lib fracas_plain)
+# Checkpoints are HDF5 files (source/base/checkpoint.cc), written with the
+# HDF5 that deal.II is built with (Debian: the Open MPI build): its include
+# directory and library come with deal_ii_setup_target.
 target_compile_options(fracas_lib PRIVATE ${FRACAS_EXTRA_FLAGS})
 set_target_properties(fracas_lib PROPERTIES OUTPUT_NAME fracas)
 

@@ -48,6 +48,7 @@ namespace
             fracas::read_parameters(prm, command_line);
             fracas::TimeLoop simulator(MPI_COMM_WORLD);
             simulator.parse_parameters(prm);
+            simulator.set_restart(command_line.restart_file);
             simulator.run();
             // Stopped by a signal: the shell's convention 128 + signal.
             return simulator.stopped_by_signal() ?

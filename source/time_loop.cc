@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
+#include <fracas/base/checkpoint.h>
 #include <fracas/base/input_error.h>
 #include <fracas/base/mpi_tools.h>
 #include <fracas/base/parameters.h>
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <sstream>
 
 namespace fracas
 {
@@ -50,6 +52,7 @@ namespace fracas
     core::InitialConditions::declare(prm);
     core::SourceParameters::declare(prm);
     core::TimeSection::declare(prm);
+    core::CheckpointParameters::declare(prm);
     postprocess::Manager::declare_parameters(prm);
   }
 
@@ -80,6 +83,12 @@ namespace fracas
     initial_conditions.parse(prm);
     source.parse(prm);
     time_parameters = core::TimeSection::parse(prm, constants);
+    checkpoint.parse(prm, constants);
+    {
+      std::ostringstream text;
+      prm.print_parameters(text, ParameterHandler::ShortPRM);
+      parameters_text = text.str();
+    }
     postprocessors.parse_parameters(prm, constants);
     postprocessors.check_required_laws(interfaces.has_fault_law(),
                                        interfaces.has_breakable_law());
@@ -105,6 +114,8 @@ namespace fracas
       energy_volume = core::locate_energy_volume(offline, comm);
       interfaces.set_energy_volume(energy_volume);
     }
+    if (restart_state)
+      check_restart_mesh();
     print_offline_summary();
     pcout << std::setprecision(6) << "Material: rho = " << material.density
           << " kg/m^3, c_p = " << material.c_p << " m/s, c_s = " << material.c_s
@@ -321,7 +332,9 @@ namespace fracas
     const double t    = integrator->time();
     const double wall = wall_clock() - loop_wall_start;
     const double remaining =
-      t > 0 ? wall * (time_parameters.end_time - t) / t : 0.0;
+      t > start_time ?
+        wall * (time_parameters.end_time - t) / (t - start_time) :
+        0.0;
     pcout << std::setprecision(5) << "t = " << std::setw(10) << t << " s, step "
           << std::setw(7) << integrator->step_number() << std::setprecision(3)
           << " (wall " << wall << " s, ETA " << std::max(remaining, 0.0)
@@ -338,16 +351,29 @@ namespace fracas
                                           TimerOutput::wall_times);
     try
       {
+        // A checkpoint that does not belong to this scene is refused before
+        // anything is written into the output directory.
+        if (!restart_file.empty())
+          read_restart_file();
         setup();
-        const double interval    = postprocessors.interval();
-        const double dt          = integrator->time_step();
-        double       next_output = 0;
-        const auto   due         = [&]() {
-          return integrator->time() >= next_output - 1e-6 * dt;
+        const double interval = postprocessors.interval();
+        const double dt       = integrator->time_step();
+        const auto   due      = [&](const double next) {
+          return integrator->time() >= next - 1e-6 * dt;
         };
-        loop_wall_start = wall_clock();
-        output();
-        next_output += interval;
+        next_output          = 0;
+        next_checkpoint      = checkpoint.interval;
+        loop_wall_start      = wall_clock();
+        last_checkpoint_wall = loop_wall_start;
+        if (restart_file.empty())
+          {
+            output();
+            next_output += interval;
+          }
+        else
+          restore();
+        start_time = integrator->time();
+        start_step = integrator->step_number();
         // No barrier, timer scope or allocation per step: the steps are
         // timed by the clock around the loop.
         double step_seconds = 0;
@@ -358,13 +384,29 @@ namespace fracas
             integrator->step();
             step_seconds += wall_clock() - start;
             postprocessors.after_step(*view);
-            const bool stop = stop_agreed();
-            if (due() || integrator->finished() || stop)
+            bool       wall_due = false;
+            const bool stop     = stop_agreed(wall_due);
+            const bool regular  = due(next_output) || integrator->finished();
+            bool       saved    = false;
+            // A stop between output steps: the checkpoint comes before the
+            // stop's own output, so that a restart writes the same files as
+            // a run that did not stop.
+            if (stop && !regular && checkpoint.on_signal)
+              {
+                write_checkpoint();
+                saved = true;
+              }
+            if (regular || stop)
               {
                 output();
-                while (due())
+                while (due(next_output))
                   next_output += (interval > 0 ? interval : dt);
               }
+            const bool timed = checkpoint.interval > 0 && due(next_checkpoint);
+            while (checkpoint.interval > 0 && due(next_checkpoint))
+              next_checkpoint += checkpoint.interval;
+            if (!saved && (timed || wall_due || (stop && checkpoint.on_signal)))
+              write_checkpoint();
             if (stop)
               break;
           }
@@ -372,14 +414,15 @@ namespace fracas
         postprocessors.finalize(*view);
         print_figures(loop_seconds);
         pcout << std::setprecision(4)
-              << "Time steps: " << integrator->step_number() << " in "
-              << step_seconds << " s wall (rank 0)\n";
+              << "Time steps: " << integrator->step_number() - start_step
+              << " in " << step_seconds << " s wall (rank 0)\n";
         if (stopped_by != 0)
           pcout << "Stopped by signal " << stopped_by
                 << " at t = " << integrator->time() << " s (step "
-                << integrator->step_number()
-                << "): the outputs are this step's (no checkpoint is written "
-                   "yet)."
+                << integrator->step_number() << "): the outputs are this step's"
+                << (checkpoint.on_signal ?
+                      "; continue with --restart and the checkpoint above." :
+                      " (Checkpoint/On signal = false: no checkpoint).")
                 << std::endl;
       }
     catch (const InputError &)
@@ -393,14 +436,114 @@ namespace fracas
   }
 
   bool
-  TimeLoop::stop_agreed()
+  TimeLoop::stop_agreed(bool &wall_checkpoint_due)
   {
-    // Every 16 steps: one small reduction, so that every rank stops at the
-    // same step (mpirun forwards the signal to each rank at its own time).
+    // Every 16 steps: one small reduction, so that every rank stops (and
+    // checkpoints) at the same step (mpirun forwards the signal to each
+    // rank at its own time; the wall clocks differ).
+    wall_checkpoint_due = false;
     if (integrator->step_number() % 16 != 0)
       return false;
-    stopped_by = Utilities::MPI::max(base::stop_signal(), comm);
+    int local[2] = {base::stop_signal(), 0};
+    if (checkpoint.wall_interval > 0 &&
+        Utilities::MPI::this_mpi_process(comm) == 0 &&
+        wall_clock() - last_checkpoint_wall >= checkpoint.wall_interval)
+      local[1] = 1;
+    int global[2];
+    MPI_Allreduce(local, global, 2, MPI_INT, MPI_MAX, comm);
+    stopped_by          = global[0];
+    wall_checkpoint_due = global[1] != 0;
     return stopped_by != 0;
+  }
+
+  void
+  TimeLoop::serialize_state(base::StateArchive &archive)
+  {
+    {
+      base::StateArchive::Scope scope(archive, "time_loop");
+      archive.io("next_output", next_output);
+      archive.io("next_checkpoint", next_checkpoint);
+    }
+    integrator->serialize_state(archive);
+    interfaces.serialize_state(archive);
+    postprocessors.serialize_state(archive);
+  }
+
+  std::uint64_t
+  TimeLoop::mesh_hash() const
+  {
+    const std::uint64_t mine =
+      base::hash_bytes(offline.cells.coordinates.data(),
+                       6 * sizeof(double) * std::size_t(offline.cells.n_owned));
+    const std::vector<std::uint64_t> all =
+      Utilities::MPI::all_gather(comm, mine);
+    return base::hash_bytes(all.data(), all.size() * sizeof(std::uint64_t));
+  }
+
+  void
+  TimeLoop::write_checkpoint()
+  {
+    TimerOutput::Scope scope(*timer, "checkpoint");
+    base::StateArchive archive(base::StateArchive::Mode::save);
+    serialize_state(archive);
+    base::CheckpointInfo info;
+    info.step      = integrator->step_number();
+    info.time      = integrator->time();
+    info.ranks     = Utilities::MPI::n_mpi_processes(comm);
+    info.mesh_hash = mesh_hash();
+    info.cells =
+      Utilities::MPI::sum(static_cast<std::uint64_t>(offline.cells.n_owned),
+                          comm);
+    info.parameters = parameters_text;
+    const std::string file =
+      base::write_checkpoint(comm,
+                             postprocessors.output_directory() + "/checkpoints",
+                             info,
+                             archive,
+                             checkpoint.keep);
+    last_checkpoint_wall = wall_clock();
+    pcout << std::setprecision(6) << "Checkpoint: " << file
+          << " (t = " << info.time << " s, step " << info.step << ")"
+          << std::endl;
+  }
+
+  void
+  TimeLoop::read_restart_file()
+  {
+    restart_state = std::make_unique<base::StateArchive>(
+      base::read_checkpoint(comm, restart_file, restart_info));
+    const std::string differs =
+      first_parameter_difference(restart_info.parameters, parameters_text);
+    require(differs.empty(),
+            "Cannot restart from " + restart_file + ": " + differs +
+              " (only Time/End time, Time/Maximum number of steps, "
+              "Output/Directory and the Checkpoint section may change at a "
+              "restart).");
+  }
+
+  void
+  TimeLoop::check_restart_mesh() const
+  {
+    const std::uint64_t cells =
+      Utilities::MPI::sum(static_cast<std::uint64_t>(offline.cells.n_owned),
+                          comm);
+    require(restart_info.cells == cells &&
+              restart_info.mesh_hash == mesh_hash(),
+            "Cannot restart from " + restart_file + ": it was written for " +
+              "another mesh or partition (" +
+              std::to_string(restart_info.cells) + " cells; this run has " +
+              std::to_string(cells) +
+              "). Restart with the scene and rank count that wrote it.");
+  }
+
+  void
+  TimeLoop::restore()
+  {
+    serialize_state(*restart_state);
+    restart_state.reset();
+    pcout << std::setprecision(6) << "Restarted from " << restart_file
+          << " at t = " << integrator->time() << " s (step "
+          << integrator->step_number() << ")" << std::endl;
   }
 
   void
@@ -418,7 +561,7 @@ namespace fracas
       3.0 * sizeof(double) * integrator->displacement().size(), comm);
     const double streamed = Utilities::MPI::sum(
       double(op->streamed_bytes() + interfaces.streamed_bytes()), comm);
-    const unsigned long steps = integrator->step_number();
+    const unsigned long steps = integrator->step_number() - start_step;
     pcout << std::setprecision(4) << "Done: " << steps << " steps in "
           << seconds << " s wall, "
           << (seconds > 0 ? cells * steps / seconds : 0.0)

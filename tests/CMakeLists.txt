@@ -225,6 +225,34 @@ foreach(file stations/stations.csv fault/receivers.csv vtu/solution_00010.1.vtu 
     --next ${CHECK} outputs-parse truncated-${tag})
 endforeach()
 
+# --- checkpoint and restart --------------------------------------------------------
+# A run restarted from a checkpoint (HDF5, base/checkpoint.h) in its own output
+# directory ends with every output file the same bytes as the run that did not
+# stop: TPV3 (fault, stations, energy, VTU) stopped by an earlier End time and
+# continued, a damage run (fractures, statistics, the energy budget's
+# accumulators) the same way, and one stopped by SIGTERM at a step of its own
+# choosing. A checkpoint of another rank count, mesh or parameter set, a
+# truncated one and a file that is not one are refused by name.
+set(RESTART ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py)
+set(RESTART_TPV3 ${MPI2} ${FRACAS} ${CMAKE_CURRENT_SOURCE_DIR}/tpv3-2d-ci.prm
+  --set "Mesh/Rectangle/Fault element size=200" --set "Output/Interval=0.5"
+  --set "Postprocessors/List of postprocessors=energy, fault, stations, visualization")
+set(RESTART_DAMAGE ${MPI2} ${FRACAS} ${CMAKE_CURRENT_SOURCE_DIR}/damage/fragments.prm
+  --set "Postprocessors/List of postprocessors=energy, energy budget, fractures, fracture statistics, visualization"
+  --set "Postprocessors/fracture statistics/Profile positions=100, 200"
+  --set "Postprocessors/fracture statistics/Profile half-width=50")
+fracas_test(checkpoint/tpv3-restart-same-bytes ${RESTART} --work restart-tpv3 --interval 3
+  --stop-set "Time/End time=5" --min-files 20 -- ${RESTART_TPV3})
+fracas_test(checkpoint/damage-restart-same-bytes ${RESTART} --work restart-damage --interval 0.07
+  --stop-set "Time/End time=0.11" --min-files 10 -- ${RESTART_DAMAGE})
+fracas_test(checkpoint/sigterm-restart-same-bytes ${RESTART} --work restart-sigterm --signal --after 10
+  --min-files 10 -- ${RESTART_DAMAGE} --set "Output/Interval=0.02" --set "Time/End time=2")
+fracas_test(checkpoint/refused-restarts ${RESTART} --work restart-refused --refusals --interval 3
+  --stop-set "Time/End time=4" --changed "Interfaces/slip weakening/Dynamic friction=0.5"
+  --other-mesh "Mesh/Rectangle/Fault element size=250" -- ${RESTART_TPV3})
+set_tests_properties(checkpoint/tpv3-restart-same-bytes checkpoint/damage-restart-same-bytes
+  checkpoint/sigterm-restart-same-bytes checkpoint/refused-restarts PROPERTIES PROCESSORS 2)
+
 # --- elastodynamic core ----------------------------------------------------------
 set(WAVES ${CMAKE_CURRENT_SOURCE_DIR}/waves)
 # Plane pulses against d'Alembert at h = 50, 25, 12.5 m: pulse speed within
@@ -348,7 +376,8 @@ fracas_test(mesh/save-and-read-back ${CHECK} topology-same --
 # --- unit tests of the laws (plain C++ + GoogleTest, no deal.II) -------------------
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_executable(laws_test ${CMAKE_CURRENT_SOURCE_DIR}/unit/laws_test.cc)
+add_executable(laws_test ${CMAKE_CURRENT_SOURCE_DIR}/unit/laws_test.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit/state_archive_test.cc)
 target_link_libraries(laws_test fracas_plain GTest::gtest GTest::gtest_main)
 target_compile_options(laws_test PRIVATE ${FRACAS_WARNING_FLAGS} -O1)
 gtest_discover_tests(laws_test TEST_PREFIX "laws/")
@@ -645,9 +674,30 @@ budget_effect(damping "--positive;ER,E_viscous" ${INNER_S0} --set "Damping/Visco
 budget_effect(absorbing "--positive;E_absorbed" --set "Boundary conditions/Left=absorbing"
   --set "Boundary conditions/Right=absorbing" --set "Boundary conditions/Top=absorbing"
   --set "Boundary conditions/Bottom=absorbing")
-budget_effect(point-source "--positive;ER,E_source" ${INNER_S0} --set "Sources/Point force/Enable=true"
+# The point source's E_source is also recomputed from its time function and
+# the velocity a station at the source point records every step (the code
+# sums F . v at mid-steps; the station's trapezoid differs by O(dt^2)).
+budget_effect(point-source "--positive;ER,E_source;--source-work;1e9,1e9,4,0.3" ${INNER_S0}
+  --set "Sources/Point force/Enable=true"
   --set "Sources/Point force/x=-300" --set "Sources/Point force/y=200" --set "Sources/Point force/Fx=1e9"
-  --set "Sources/Point force/Fy=1e9" --set "Sources/Point force/Peak frequency=4" --set "Sources/Point force/Delay=0.3")
+  --set "Sources/Point force/Fy=1e9" --set "Sources/Point force/Peak frequency=4" --set "Sources/Point force/Delay=0.3"
+  --set "Postprocessors/List of postprocessors=energy budget, stations" --set "Postprocessors/stations/Points=-300, 200"
+  --set "Postprocessors/stations/Every n steps=1")
+fracas_check(energy/fails-on-source-work-doubled energy/point-source-run ${CHECK} expect-failure
+  --pattern "E_source equals the Ricker" -- ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/perturb_output.py output-energy-point-source perturbed-source
+  scale-column energy.csv:E_source 2 --next ${BUDGET} perturbed-source --source-work 1e9,1e9,4,0.3)
+# E_K from data the code did not sum: the velocity field of the VTU output
+# (float32), the cells of V_0 by centroid, the lumped mass rho A / 3: it must
+# equal the EK column at every output time within 1e-5 of its largest value
+# (whole box; V_0 = the inner S_0), and a 1 % error in EK must fail.
+budget_effect(closed-box-vtu "--kinetic-from-vtu;2670" --set "Postprocessors/List of postprocessors=energy budget, visualization")
+budget_effect(inner-s0-vtu "--kinetic-from-vtu;2670;--volume;1000,800" ${INNER_S0}
+  --set "Postprocessors/List of postprocessors=energy budget, visualization")
+fracas_check(energy/fails-on-kinetic-energy-off-by-1-percent energy/inner-s0-vtu-run ${CHECK} expect-failure
+  --pattern "EK equals the VTU" -- ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/perturb_output.py output-energy-inner-s0-vtu perturbed-kinetic
+  scale-column energy.csv:EK 1.01 --next ${BUDGET} perturbed-kinetic --kinetic-from-vtu 2670 --volume 1000,800)
 # The interface dashpot (Interfaces/Dashpot fraction = 3) on the glue, and on
 # intact breakable points (a band of the box breakable at strengths it never
 # reaches): E_dashpot > 0, and the balance closes with it (measured 1.7e-6;

@@ -634,7 +634,13 @@ def killed_run_parses(args, command):
                 break
             time.sleep(0.05)
         alive = process.poll() is None
-        process.send_signal(signal.SIGKILL if args.signal == "KILL" else signal.SIGTERM)
+        # To every rank, as a batch scheduler does (mpirun, signalled itself,
+        # kills its job after a short grace time); without mpirun, to fracas.
+        launcher = os.path.basename(command[0]) in ("mpirun", "mpiexec", "orterun")
+        ranks = subprocess.run(["pgrep", "-P", str(process.pid)], capture_output=True,
+                               text=True).stdout.split() if launcher else []
+        for pid in ranks or [str(process.pid)]:
+            os.kill(int(pid), signal.SIGKILL if args.signal == "KILL" else signal.SIGTERM)
         code = process.wait(timeout=60)
     finally:
         if process.poll() is None:

@@ -20,6 +20,20 @@
                        for the shear ones (D_T <= 0.01), within
                        --rtol-cohesive; at least min(G) x length for each
                        mixed-mode one
+--kinetic-from-vtu RHO E_K recomputed from the velocity field of the VTU output
+                       (OUTPUT/solution.pvd: each cell's own three nodes, the
+                       code's lumped mass rho A / 3 per node, float32 as
+                       written), in the cells whose centroid is inside V_0
+                       (--volume), minus its value at t = 0, against the EK
+                       column of the row at each output time, within
+                       --rtol-kinetic of the largest E_K
+--source-work FX,FY,F0,T0
+                       E_source against the work of the Ricker point force
+                       F(t) = (FX, FY) (1 - 2 a) exp(-a), a = (pi F0 (t - T0))^2,
+                       on the velocity a station at the source point recorded
+                       at every step (OUTPUT/stations/stations.csv, station 0;
+                       trapezoidal in time), within --rtol-source
+--volume HL,HW         V_0 = |x| <= HL, |y| <= HW [m] (default: every cell)
 --same-as OTHER        every term of every row equals OTHER's (a run on another
                        number of ranks) within --rtol-same of the row's scale
 
@@ -173,6 +187,96 @@ def same_check(args, rows):
     check(worst <= args.rtol_same, f"every term the same within {args.rtol_same:g} of the row's scale")
 
 
+def vtu_kinetic_energy(path, density, volume):
+    """sum over cells inside V_0 of rho A / 3 * 1/2 sum |v_node|^2 (a .vtu piece)."""
+    import base64
+    import struct
+    import xml.etree.ElementTree as ET
+    piece = ET.parse(path).getroot().find("UnstructuredGrid/Piece")
+    n_points = int(piece.get("NumberOfPoints"))
+
+    def floats(array):
+        raw = base64.b64decode(array.text.strip())
+        (n_bytes,) = struct.unpack("<Q", raw[:8])
+        return struct.unpack(f"<{n_bytes // 4}f", raw[8:8 + n_bytes])
+    xyz = floats(piece.find("Points/DataArray"))
+    velocity = floats(next(a for a in piece.findall("PointData/DataArray") if a.get("Name") == "velocity"))
+    energy, cells = 0.0, 0
+    for c in range(n_points // 3):
+        p = [xyz[9 * c + 3 * k: 9 * c + 3 * k + 2] for k in range(3)]
+        if volume:
+            x, y = sum(q[0] for q in p) / 3, sum(q[1] for q in p) / 3
+            if abs(x) > volume[0] or abs(y) > volume[1]:
+                continue
+        area = 0.5 * abs((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]))
+        v2 = sum(velocity[9 * c + 3 * k] ** 2 + velocity[9 * c + 3 * k + 1] ** 2 for k in range(3))
+        energy += density * area / 3 * 0.5 * v2
+        cells += 1
+    return energy, cells
+
+
+def kinetic_check(args, rows):
+    """The EK column against E_K recomputed from the VTU velocities."""
+    import xml.etree.ElementTree as ET
+    pvd = os.path.join(args.output, "solution.pvd")
+    if not os.path.exists(pvd):
+        check(False, f"missing {pvd} (list `visualization')")
+        return
+    volume = [float(v) for v in args.volume.split(",")] if args.volume else None
+    series = []
+    for dataset in ET.parse(pvd).getroot().findall("Collection/DataSet"):
+        t = float(dataset.get("timestep"))
+        pvtu = os.path.join(args.output, dataset.get("file"))
+        pieces = [os.path.join(os.path.dirname(pvtu), p.get("Source"))
+                  for p in ET.parse(pvtu).getroot().findall("PUnstructuredGrid/Piece")]
+        parts = [vtu_kinetic_energy(p, args.kinetic_from_vtu, volume) for p in pieces]
+        series.append((t, sum(e for e, _ in parts), sum(n for _, n in parts)))
+    e0 = series[0][1] if series and series[0][0] == 0 else None
+    check(e0 is not None, "the VTU series starts at t = 0")
+    if e0 is None:
+        return
+    by_time = {r["t"]: r for r in rows}
+    scale = max(abs(e - e0) for _, e, _ in series)
+    compared, worst = 0, 0.0
+    for t, e, cells in series:
+        row = min(rows, key=lambda r: abs(r["t"] - t))
+        if abs(row["t"] - t) > 1e-9 * max(1.0, abs(t)):
+            continue
+        worst = max(worst, abs((e - e0) - row["EK"]) / scale if scale > 0 else math.inf)
+        compared += 1
+    del by_time
+    print(f"figure: kinetic_from_vtu_worst: {worst:.3e} - ({compared} outputs, {series[-1][2]} cells in V_0)")
+    check(compared >= 3 and scale > 0, f"E_K compared at {compared} output times (at least 3), largest {scale:.4e} J/m")
+    check(worst <= args.rtol_kinetic,
+          f"EK equals the VTU velocities' kinetic energy within {args.rtol_kinetic:g} of its largest value "
+          f"in every output row (worst {worst:.3e})")
+
+
+def source_check(args, rows):
+    """E_source against sum F(t) . v(x_s, t) dt from the station at the source."""
+    fx, fy, f0, t0 = (float(v) for v in args.source_work.split(","))
+    path = os.path.join(args.output, "stations", "stations.csv")
+    if not os.path.exists(path):
+        check(False, f"missing {path} (a station at the source point, every step)")
+        return
+    with open(path) as f:
+        samples = [(float(r["t"]), float(r["vx"]), float(r["vy"])) for r in csv.DictReader(f) if r["station"] == "0"]
+
+    def power(t, vx, vy):
+        a = (math.pi * f0 * (t - t0)) ** 2
+        return (fx * vx + fy * vy) * (1 - 2 * a) * math.exp(-a)
+    work = sum(0.5 * (b[0] - a[0]) * (power(*a) + power(*b)) for a, b in zip(samples, samples[1:]))
+    steps = len(samples) - 1
+    code = rows[-1]["E_source"]
+    covered = samples and abs(samples[-1][0] - rows[-1]["t"]) <= 1e-9 * max(1.0, rows[-1]["t"])
+    check(steps >= 100 and covered, f"{steps} station samples up to the last row's time")
+    relative = abs(code - work) / abs(work) if work != 0 else math.inf
+    print(f"figure: source_work_from_station: {work:.6e} J/m (code {code:.6e}, {relative:.2e} apart)")
+    check(relative <= args.rtol_source,
+          f"E_source equals the Ricker force's work on the source point's velocity within {args.rtol_source:g} "
+          f"({relative:.3e})")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("output")
@@ -186,6 +290,11 @@ def main():
     parser.add_argument("--rtol-fault", type=float, default=0.02)
     parser.add_argument("--cohesive")
     parser.add_argument("--rtol-cohesive", type=float, default=0.02)
+    parser.add_argument("--kinetic-from-vtu", type=float, metavar="RHO")
+    parser.add_argument("--volume")
+    parser.add_argument("--source-work")
+    parser.add_argument("--rtol-source", type=float, default=2e-3)
+    parser.add_argument("--rtol-kinetic", type=float, default=1e-5)
     parser.add_argument("--same-as")
     parser.add_argument("--rtol-same", type=float, default=1e-10)
     args = parser.parse_args()
@@ -207,6 +316,10 @@ def main():
             cohesive_check(args, rows)
         if args.same_as:
             same_check(args, rows)
+        if args.kinetic_from_vtu:
+            kinetic_check(args, rows)
+        if args.source_work:
+            source_check(args, rows)
     print(f"{len(failures)} check(s) failed" if failures else "all checks passed")
     sys.exit(1 if failures else 0)
 

@@ -5,6 +5,8 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
+#include <fracas/base/checkpoint.h>
+#include <fracas/base/state_archive.h>
 #include <fracas/core/boundary_conditions.h>
 #include <fracas/core/elastic_operator.h>
 #include <fracas/core/energy_volume.h>
@@ -44,6 +46,14 @@ namespace fracas
     void
     parse_parameters(dealii::ParameterHandler &prm);
 
+    /// Continue from this checkpoint (base/checkpoint.h) instead of t = 0;
+    /// empty: start at t = 0.
+    void
+    set_restart(const std::string &checkpoint_file)
+    {
+      restart_file = checkpoint_file;
+    }
+
     void
     run();
 
@@ -67,9 +77,30 @@ namespace fracas
     output();
     void
     print_figures(double loop_seconds) const;
-    /// Whether a stop signal reached any rank (checked every 16 steps).
+    /// Every 16 steps: whether a stop signal reached any rank (then
+    /// stopped_by is set) and whether the wall-time checkpoint is due (rank
+    /// 0's clock), agreed over the ranks.
     bool
-    stop_agreed();
+    stop_agreed(bool &wall_checkpoint_due);
+    /// Saves or restores the state of every part (checkpoints).
+    void
+    serialize_state(base::StateArchive &archive);
+    void
+    write_checkpoint();
+    /// Reads restart_file and checks that it belongs to this scene and rank
+    /// count (before anything is written), ...
+    void
+    read_restart_file();
+    /// ... and to this mesh (once it is built), ...
+    void
+    check_restart_mesh() const;
+    /// ... then restores the state (after the set-up).
+    void
+    restore();
+    /// Hash of the owned cells' coordinates, rank by rank (the same on every
+    /// rank).
+    std::uint64_t
+    mesh_hash() const;
 
     MPI_Comm                                   comm;
     dealii::ConditionalOStream                 pcout;
@@ -86,7 +117,13 @@ namespace fracas
     core::InitialConditions                    initial_conditions;
     core::SourceParameters                     source;
     core::TimeParameters                       time_parameters;
-    postprocess::Manager                       postprocessors;
+    core::CheckpointParameters                 checkpoint;
+    std::string                                restart_file;
+    std::unique_ptr<base::StateArchive>        restart_state;
+    base::CheckpointInfo                       restart_info;
+    /// The parameters as read (ShortPRM), kept in each checkpoint.
+    std::string          parameters_text;
+    postprocess::Manager postprocessors;
 
     std::unique_ptr<core::ElasticOperator>    op;
     std::unique_ptr<core::BoundaryConditions> boundary;
@@ -96,6 +133,11 @@ namespace fracas
     std::unique_ptr<dealii::TimerOutput>      timer;
     double                                    loop_wall_start = 0;
     int                                       stopped_by      = 0;
+    double next_output = 0, next_checkpoint = 0; ///< [s]
+    double last_checkpoint_wall = 0;             ///< [s], rank 0's clock
+    /// Where this run (or this restart) began: time [s] and step.
+    double        start_time = 0;
+    unsigned long start_step = 0;
   };
 } // namespace fracas
 

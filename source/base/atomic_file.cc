@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <fstream>
+#include <sstream>
 
 namespace fracas::base
 {
@@ -28,5 +30,29 @@ namespace fracas::base
         written += std::size_t(n);
       }
     ::close(fd);
+  }
+
+  std::string
+  read_whole_file(const std::string &name)
+  {
+    std::ifstream     in(name, std::ios::binary);
+    std::stringstream text;
+    if (in)
+      text << in.rdbuf();
+    return text.str();
+  }
+
+  void
+  serialize_file(StateArchive      &archive,
+                 const std::string &entry,
+                 const std::string &name,
+                 const bool         writer)
+  {
+    std::string text;
+    if (archive.saving() && writer)
+      text = read_whole_file(name);
+    archive.io(entry, text);
+    if (!archive.saving() && writer)
+      write_whole_file(name, text);
   }
 } // namespace fracas::base

@@ -8,6 +8,7 @@ namespace fracas
   {
     return "Usage:\n"
            "  fracas FILE.prm [--set \"Section/Sub/key=value\" ...] [--output DIR]\n"
+           "         [--restart DIR/checkpoints/checkpoint-STEP.h5]   continue a run\n"
            "  fracas --validate FILE.prm [--set ...]   check a parameter file without running\n"
            "  fracas --print-parameters                print every parameter, default and help\n"
            "  fracas --help\n";
@@ -51,6 +52,8 @@ namespace fracas
           cl.overrides.push_back(split_override(next(arg)));
         else if (arg == "--output")
           cl.output_directory = next(arg);
+        else if (arg == "--restart")
+          cl.restart_file = next(arg);
         else if (!arg.empty() && arg[0] == '-')
           throw InputError("Unknown option " + arg + ".\n" + usage());
         else if (cl.parameter_file.empty())

@@ -6,8 +6,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 namespace fracas
 {
@@ -152,5 +154,74 @@ namespace fracas
       set_parameter(prm, path, value);
     if (!command_line.output_directory.empty())
       set_parameter(prm, "Output/Directory", command_line.output_directory);
+  }
+
+  namespace
+  {
+    /// "Section/Sub/key" -> value of a ShortPRM text.
+    std::map<std::string, std::string>
+    parameter_map(const std::string &text)
+    {
+      std::map<std::string, std::string> values;
+      std::vector<std::string>           sections;
+      std::istringstream                 in(text);
+      std::string                        line;
+      const auto                         trim = [](const std::string &t) {
+        const auto b = t.find_first_not_of(" \t");
+        const auto e = t.find_last_not_of(" \t");
+        return b == std::string::npos ? std::string() : t.substr(b, e - b + 1);
+      };
+      while (std::getline(in, line))
+        {
+          line = trim(line);
+          if (line.rfind("subsection ", 0) == 0)
+            sections.push_back(trim(line.substr(11)));
+          else if (line == "end" && !sections.empty())
+            sections.pop_back();
+          else if (line.rfind("set ", 0) == 0)
+            {
+              const auto  equal = line.find('=');
+              std::string path;
+              for (const std::string &s : sections)
+                path += s + "/";
+              path += trim(line.substr(4, equal - 4));
+              values[path] =
+                equal == std::string::npos ? "" : trim(line.substr(equal + 1));
+            }
+        }
+      return values;
+    }
+
+    bool
+    may_change_at_restart(const std::string &path)
+    {
+      return path == "Time/End time" ||
+             path == "Time/Maximum number of steps" ||
+             path == "Output/Directory" || path.rfind("Checkpoint/", 0) == 0;
+    }
+  } // namespace
+
+  std::string
+  first_parameter_difference(const std::string &checkpoint,
+                             const std::string &run)
+  {
+    const auto a = parameter_map(checkpoint), b = parameter_map(run);
+    for (const auto &[path, value] : b)
+      {
+        if (may_change_at_restart(path))
+          continue;
+        const auto it = a.find(path);
+        if (it == a.end())
+          return path + " is not in the checkpoint's parameters (another "
+                        "version of fracas)";
+        if (it->second != value)
+          return "it was written with " + path + " = " + it->second +
+                 ", this run has " + value;
+      }
+    for (const auto &[path, value] : a)
+      if (!may_change_at_restart(path) && b.count(path) == 0)
+        return path + " of the checkpoint's parameters is unknown here "
+                      "(another version of fracas)";
+    return "";
   }
 } // namespace fracas

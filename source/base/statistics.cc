@@ -1,3 +1,4 @@
+#include <fracas/base/atomic_file.h>
 #include <fracas/base/statistics.h>
 
 #include <cmath>
@@ -84,5 +85,39 @@ namespace fracas
       if (entry.first == column)
         return entry.second;
     return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  void
+  Statistics::serialize_state(base::StateArchive &archive)
+  {
+    base::StateArchive::Scope scope(archive, "statistics");
+    archive.io("header", header);
+    std::vector<std::string> names;
+    std::vector<double>      values;
+    for (const auto &entry : last_row)
+      {
+        names.push_back(entry.first);
+        values.push_back(entry.second);
+      }
+    archive.io("last_row", names);
+    archive.io("last_row_values", values);
+    if (file.is_open())
+      file.flush();
+    std::string text;
+    if (archive.saving() && !name.empty())
+      text = base::read_whole_file(name);
+    archive.io("file", text);
+    if (archive.saving())
+      return;
+    last_row.clear();
+    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i)
+      last_row.emplace_back(names[i], values[i]);
+    if (name.empty())
+      return;
+    if (file.is_open())
+      file.close();
+    base::write_whole_file(name, text);
+    if (!header.empty())
+      file.open(name, std::ios::app);
   }
 } // namespace fracas

@@ -290,6 +290,56 @@ namespace fracas::core
     return t;
   }
 
+  // ------------------------------------------------------------ Checkpoint
+
+  void
+  CheckpointParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Checkpoint");
+    prm.declare_entry(
+      "Interval",
+      "0",
+      Patterns::Anything(),
+      "Simulated time between checkpoints [s], an expression that may use the "
+      "constants of the initial-stress model and cs, cp (e.g. `10*R0/cs'); 0: "
+      "none. A checkpoint is the HDF5 file <Output/Directory>/checkpoints/"
+      "checkpoint-<step>.h5 with every part's state; `fracas FILE.prm "
+      "--restart CHECKPOINT' continues the run from it, bit for bit as if it "
+      "had not stopped (same rank count).");
+    prm.declare_entry("Wall time interval",
+                      "0",
+                      Patterns::Double(0),
+                      "Wall-clock time between checkpoints [s] (rank 0's "
+                      "clock, checked every 16 steps); 0: none.");
+    prm.declare_entry("On signal",
+                      "true",
+                      Patterns::Bool(),
+                      "Write a checkpoint when SIGTERM or SIGINT stops the "
+                      "run (a batch scheduler's warning before its time "
+                      "limit).");
+    prm.declare_entry("Keep",
+                      "2",
+                      Patterns::Integer(1, 1000),
+                      "How many of the newest checkpoints are kept [-].");
+    prm.leave_subsection();
+  }
+
+  void
+  CheckpointParameters::parse(ParameterHandler &prm, const Constants &constants)
+  {
+    prm.enter_subsection("Checkpoint");
+    interval = evaluate_expression("Checkpoint/Interval",
+                                   prm.get("Interval"),
+                                   constants);
+    require(interval >= 0,
+            "Checkpoint/Interval = " + format_number(interval) +
+              " s: must be >= 0.");
+    wall_interval = prm.get_double("Wall time interval");
+    on_signal     = prm.get_bool("On signal");
+    keep          = prm.get_integer("Keep");
+    prm.leave_subsection();
+  }
+
   // ------------------------------------------------------- Initial conditions
 
   InitialConditions::InitialConditions()

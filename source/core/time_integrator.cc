@@ -253,6 +253,22 @@ namespace fracas::core
       dashpot_velocities(dashpot_v_now);
   }
 
+  void
+  TimeIntegrator::serialize_state(base::StateArchive &archive)
+  {
+    base::StateArchive::Scope scope(archive, "integrator");
+    archive.io("time", current_time);
+    archive.io("step", current_step);
+    archive.io_fixed("u", u);
+    archive.io_fixed("v", v);
+    archive.io_fixed("f", f);
+    archive.io_fixed("stress", stress);
+    archive.io("account", account);
+    archive.io_fixed("cell_viscous", cell_viscous);
+    archive.io("dashpot_v_now", dashpot_v_now); // v_n at the dashpots
+    v_now_valid = false;
+  }
+
   EnergyAccount
   TimeIntegrator::energy_account() const
   {

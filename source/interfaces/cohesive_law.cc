@@ -178,6 +178,32 @@ namespace fracas::interfaces
       add_field("slip", &slip_out);
     }
 
+    void
+    serialize_law_state(base::StateArchive &archive)
+    {
+      archive.io("current_time", current_time);
+      for (auto &[name, values] : std::initializer_list<
+             std::pair<const char *, std::vector<double> *>>{
+             {"plastic_slip", &plastic_slip},
+             {"slip_path", &slip_path},
+             {"damage_one", &damage_one},
+             {"damage_two", &damage_two},
+             {"damage", &damage},
+             {"opening", &opening_out},
+             {"slip", &slip_out},
+             {"damage_type", &damage_type},
+             {"activation", &activation},
+             {"mode_one", &mode_one},
+             {"mode_two", &mode_two},
+             {"friction_work", &friction_work},
+             {"heat", &heat},
+             {"dashpot_jump", &dashpot_jump},
+             {"dashpot_traction", &dashpot_traction},
+             {"dashpot_work", &dashpot_work},
+             {"largest_opening", &largest_opening}})
+        archive.io_fixed(name, *values);
+    }
+
     std::array<double, 2>
     initial_stiffness(const std::size_t p) const
     {

@@ -67,6 +67,14 @@ namespace fracas::interfaces
           }
       }
 
+      /// The springs hold no state of their own (their force is k [u]);
+      /// the dashpot does.
+      void
+      serialize_state(base::StateArchive &archive) override
+      {
+        dashpot.serialize_state(archive);
+      }
+
       void
       set_accounting(const bool on) override
       {

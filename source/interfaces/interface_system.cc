@@ -299,6 +299,22 @@ namespace fracas::interfaces
     return sum;
   }
 
+  void
+  InterfaceSystem::serialize_state(base::StateArchive &archive)
+  {
+    base::StateArchive::Scope scope(archive, "interfaces");
+    static const char        *class_names[core::n_interface_classes] = {"fault",
+                                                                        "breakable",
+                                                                        "glue"};
+    for (unsigned int c = 0; c < core::n_interface_classes; ++c)
+      if (laws[c])
+        {
+          base::StateArchive::Scope law_scope(archive, class_names[c]);
+          laws[c]->serialize_state(archive);
+        }
+    surface->serialize_state(archive);
+  }
+
   std::size_t
   InterfaceSystem::streamed_bytes() const
   {

@@ -413,6 +413,30 @@ namespace fracas::interfaces
     }
 
     void
+    serialize_law_state(base::StateArchive &archive)
+    {
+      archive.io("previous_time", previous_time);
+      archive.io("current_time", current_time);
+      archive.io("rate_dt", rate_dt);
+      archive.io_fixed("states", states);
+      archive.io_fixed("split_states", split_states);
+      for (auto &[name, values] : std::initializer_list<
+             std::pair<const char *, std::vector<double> *>>{
+             {"peak_strength", &peak_strength},
+             {"slip", &slip},
+             {"slip_rate", &slip_rate},
+             {"slip_path", &slip_path},
+             {"previous_slip", &previous_slip},
+             {"time_peak", &time_peak},
+             {"time_rate", &time_rate},
+             {"friction_work", &friction_work},
+             {"heat", &heat},
+             {"normal_slip_integral", &normal_slip_integral},
+             {"normal_weakening_integral", &normal_weakening_integral}})
+        archive.io_fixed(name, *values);
+    }
+
+    void
     begin_step(const double time)
     {
       rate_dt       = time - previous_time;

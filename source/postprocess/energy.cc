@@ -30,6 +30,12 @@ namespace fracas::postprocess
       return true;
     }
 
+    void
+    serialize_state(base::StateArchive &archive) override
+    {
+      archive.io("initial_total", initial_total);
+    }
+
     std::string
     execute(const View &view, Statistics &statistics) override
     {

@@ -135,16 +135,25 @@ namespace fracas::postprocess
     void
     initialize(const View &view) override
     {
-      initial = measure(view);
-      if (Utilities::MPI::this_mpi_process(view.communicator()) != 0)
+      initial   = measure(view);
+      file_name = view.output_directory() + "/energy.csv";
+      writer    = Utilities::MPI::this_mpi_process(view.communicator()) == 0;
+      if (!writer)
         return;
-      base::AtomicFile file(view.output_directory() + "/energy.csv");
+      base::AtomicFile file(file_name);
       std::ofstream   &out = file.stream();
       out << "t";
       for (const char *name : term_names)
         out << ',' << name;
       out << ",residual,rel_residual,eta_r,Dc_eff\n";
       file.commit();
+    }
+
+    void
+    serialize_state(base::StateArchive &archive) override
+    {
+      archive.io("initial", initial);
+      base::serialize_file(archive, "energy.csv", file_name, writer);
     }
 
     std::string
@@ -413,8 +422,10 @@ namespace fracas::postprocess
       return (s[0] * nx + s[2] * ny) * ny - (s[2] * nx + s[1] * ny) * nx;
     }
 
-    double critical_slip = 0, friction_drop = 0;
-    Terms  initial{};
+    double      critical_slip = 0, friction_drop = 0;
+    Terms       initial{};
+    std::string file_name; ///< energy.csv
+    bool        writer = false;
   };
 
   FRACAS_REGISTER_POSTPROCESSOR(

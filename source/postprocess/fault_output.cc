@@ -295,6 +295,23 @@ namespace fracas::postprocess
       state_file.commit();
     }
 
+    void
+    serialize_state(base::StateArchive &archive) override
+    {
+      archive.io("buffer", buffer);
+      archive.io("field", field);
+      archive.io("next_field", next_field);
+      base::serialize_file(archive,
+                           "receivers.csv",
+                           dir + "/receivers.csv",
+                           rank == 0);
+      if (field_interval > 0)
+        base::serialize_file(archive,
+                             "slip_rate_xt.csv",
+                             dir + "/slip_rate_xt.csv",
+                             rank == 0);
+    }
+
   private:
     /// Gathers the buffered rows on rank 0 and appends them.
     void

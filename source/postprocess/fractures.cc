@@ -222,6 +222,15 @@ namespace fracas::postprocess
       file.commit();
     }
 
+  public:
+    void
+    serialize_state(base::StateArchive &archive) override
+    {
+      archive.io("records", records);
+      archive.io("n_calls", n_calls);
+      archive.io("counter", counter);
+    }
+
   private:
     /// The largest overlap of the faces of a fracture (D > 0), -opening [m].
     static double

@@ -118,6 +118,18 @@ namespace fracas::postprocess
       p->after_step(view);
   }
 
+  void
+  Manager::serialize_state(base::StateArchive &archive)
+  {
+    base::StateArchive::Scope scope(archive, "postprocessors");
+    statistics.serialize_state(archive);
+    for (std::size_t i = 0; i < postprocessors.size(); ++i)
+      {
+        base::StateArchive::Scope one(archive, names[i]);
+        postprocessors[i]->serialize_state(archive);
+      }
+  }
+
   std::string
   Manager::execute(const View &view)
   {

@@ -96,7 +96,8 @@ namespace fracas::postprocess
                {locator.weight[0], locator.weight[1], locator.weight[2]}});
         }
       file_name = view.output_directory() + "/stations/stations.csv";
-      if (Utilities::MPI::this_mpi_process(comm) == 0)
+      writer    = Utilities::MPI::this_mpi_process(comm) == 0;
+      if (writer)
         {
           std::filesystem::create_directories(view.output_directory() +
                                               "/stations");
@@ -123,6 +124,13 @@ namespace fracas::postprocess
     finalize(const View &view) override
     {
       flush(view);
+    }
+
+    void
+    serialize_state(base::StateArchive &archive) override
+    {
+      archive.io("buffer", buffer);
+      base::serialize_file(archive, "stations.csv", file_name, writer);
     }
 
   private:
@@ -187,6 +195,7 @@ namespace fracas::postprocess
     std::vector<Located>               local;
     std::vector<double>                buffer;
     std::string                        file_name;
+    bool                               writer = false;
   };
 
   FRACAS_REGISTER_POSTPROCESSOR(

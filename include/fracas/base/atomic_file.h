@@ -1,6 +1,8 @@
 #ifndef fracas_base_atomic_file_h
 #define fracas_base_atomic_file_h
 
+#include <fracas/base/state_archive.h>
+
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -76,6 +78,22 @@ namespace fracas::base
   /// write, so that a kill leaves whole rows only.
   void
   append_rows(const std::string &name, const std::string &text);
+
+  /// The whole text of file @p name (empty if it does not exist).
+  std::string
+  read_whole_file(const std::string &name);
+
+  /**
+   * A file a postprocessor appends rows to, as part of the run's state: a
+   * checkpoint holds its text so far (on the @p writer rank) and a restart
+   * writes that text back, so that the rows after the checkpoint are
+   * written once, by the restarted run.
+   */
+  void
+  serialize_file(StateArchive      &archive,
+                 const std::string &entry,
+                 const std::string &name,
+                 bool               writer);
 } // namespace fracas::base
 
 #endif

@@ -23,6 +23,7 @@ namespace fracas
     /// --set "Section/Sub/key=value", in the order given: (path, value).
     std::vector<std::pair<std::string, std::string>> overrides;
     std::string output_directory; ///< --output DIR
+    std::string restart_file;     ///< --restart CHECKPOINT
   };
 
   /// Parses argv; throws InputError on bad usage.

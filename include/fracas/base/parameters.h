@@ -58,6 +58,17 @@ namespace fracas
   void
   require(bool condition, const std::string &message);
 
+  /**
+   * Compares two parameter sets printed as deal.II's ShortPRM text (a
+   * checkpoint's and this run's): "" if they agree, else the first entry
+   * that differs ("Section/key = a in the checkpoint, b in this run").
+   * Time/End time, Time/Maximum number of steps, Output/Directory and the
+   * Checkpoint section may differ (a restart may run further, elsewhere).
+   */
+  std::string
+  first_parameter_difference(const std::string &checkpoint,
+                             const std::string &run);
+
   /// A number with 6 significant digits, for messages.
   std::string
   format_number(double value);

@@ -1,6 +1,8 @@
 #ifndef fracas_base_statistics_h
 #define fracas_base_statistics_h
 
+#include <fracas/base/state_archive.h>
+
 #include <fstream>
 #include <string>
 #include <utility>
@@ -29,6 +31,11 @@ namespace fracas
     /// Writes the row (and the header before the first row) and flushes.
     void
     end_row();
+
+    /// Its header, last row and (on the writing rank) the file's text so
+    /// far (checkpoints).
+    void
+    serialize_state(base::StateArchive &archive);
 
     /// The value of @p column in the last finished row (NaN if absent).
     double

@@ -87,6 +87,20 @@ namespace fracas::core
     parse(dealii::ParameterHandler &prm, const Constants &constants);
   };
 
+  /// Checkpoint: when the run's state is written for a restart.
+  struct CheckpointParameters
+  {
+    double       interval      = 0; ///< simulated time [s]; 0: none
+    double       wall_interval = 0; ///< wall time [s]; 0: none
+    bool         on_signal     = true;
+    unsigned int keep          = 2;
+
+    static void
+    declare(dealii::ParameterHandler &prm);
+    void
+    parse(dealii::ParameterHandler &prm, const Constants &constants);
+  };
+
   /// Initial conditions: displacement and velocity as functions of x, y.
   class InitialConditions
   {

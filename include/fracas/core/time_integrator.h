@@ -1,6 +1,7 @@
 #ifndef fracas_core_time_integrator_h
 #define fracas_core_time_integrator_h
 
+#include <fracas/base/state_archive.h>
 #include <fracas/core/boundary_conditions.h>
 #include <fracas/core/couplings.h>
 #include <fracas/core/elastic_operator.h>
@@ -147,6 +148,11 @@ namespace fracas::core
     /// Computes F_0 at t = 0 and starts the leapfrog: v_{-1/2} from v_0.
     void
     initialize();
+
+    /// Saves or restores the step, time, u, v, F and the energy accounts
+    /// (checkpoints; after initialize()).
+    void
+    serialize_state(base::StateArchive &archive);
 
     /// Advances by one step, from t_n to t_n + dt.
     void

@@ -58,6 +58,16 @@ namespace fracas::interfaces
     }
 
     void
+    serialize_state(base::StateArchive &archive)
+    {
+      base::StateArchive::Scope scope(archive, "dashpot");
+      archive.io("started", started);
+      archive.io_fixed("previous_jump", previous_jump);
+      archive.io_fixed("rate", rate);
+      archive.io_fixed("work", work);
+    }
+
+    void
     set_accounting(const bool on)
     {
       accounting          = on && active();

@@ -2,6 +2,7 @@
 #define fracas_interfaces_interface_law_h
 
 #include <fracas/base/plugin_registry.h>
+#include <fracas/base/state_archive.h>
 #include <fracas/core/couplings.h>
 #include <fracas/core/edge_quadrature.h>
 #include <fracas/core/energy_volume.h>
@@ -110,6 +111,11 @@ namespace fracas::interfaces
     /// Adds the interface forces of the batch.
     virtual void
     add_forces(const ForceInput &input, double *force) = 0;
+
+    /// Saves or restores (as @p archive says) every value the law changes
+    /// while the run steps: a restarted run must continue bit for bit.
+    virtual void
+    serialize_state(base::StateArchive &archive) = 0;
 
     /// True if the law acts at vertex points with traction at split nodes
     /// (known after parse_parameters()): its cells must all be on one rank.

@@ -89,6 +89,10 @@ namespace fracas::interfaces
     add_damping_row_sums(const std::vector<double> &mass,
                          std::vector<double>       &row_sums) const override;
 
+    /// Every law's running state and the accounting's (checkpoints).
+    void
+    serialize_state(base::StateArchive &archive);
+
     /// The laws' stored energy, work on the cells, streamed bytes.
     double
     stored_energy(const double *u) const override;

@@ -597,6 +597,25 @@ namespace fracas::interfaces
     }
 
   protected:
+    /// The frame's running values, then the law's own
+    /// (Derived::serialize_law_state).
+    void
+    serialize_state(base::StateArchive &archive) override
+    {
+      archive.io_fixed("normal", frame.normal);
+      archive.io_fixed("shear", frame.shear);
+      archive.io_fixed("previous_jump", frame.previous_jump);
+      archive.io_fixed("previous_traction", frame.previous_traction);
+      archive.io_fixed("dissipated", frame.dissipated);
+      archive.io("work_on_bulk", frame.work_on_bulk);
+      archive.io("started", frame.started);
+      archive.io_fixed("surface_previous", frame.surface_previous);
+      archive.io("surface_work", frame.surface_work);
+      archive.io("surface_started", frame.surface_started);
+      archive.io("time_step", time_step);
+      derived().serialize_law_state(archive);
+    }
+
     std::size_t
     point_index(const std::uint32_t i, const unsigned int q) const
     {

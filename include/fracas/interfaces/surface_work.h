@@ -1,6 +1,7 @@
 #ifndef fracas_interfaces_surface_work_h
 #define fracas_interfaces_surface_work_h
 
+#include <fracas/base/state_archive.h>
 #include <fracas/core/energy_volume.h>
 #include <fracas/core/offline_data.h>
 
@@ -45,6 +46,15 @@ namespace fracas::interfaces
     /// One step: reads the tractions at u (after the laws' forces).
     void
     accumulate(const double *u);
+
+    void
+    serialize_state(base::StateArchive &archive)
+    {
+      base::StateArchive::Scope scope(archive, "surface_work");
+      archive.io_fixed("previous", previous);
+      archive.io("work", work);
+      archive.io("started", started);
+    }
 
     /// The work of the change of traction on V_0 so far (this rank) [J/m].
     double

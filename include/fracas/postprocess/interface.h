@@ -81,6 +81,16 @@ namespace fracas::postprocess
     virtual std::string
     execute(const View &view, Statistics &statistics) = 0;
 
+    /// Saves or restores (as @p archive says) what it keeps between calls:
+    /// buffers, accumulators, the text of the files it appends to
+    /// (base::serialize_file), the records of its PVD. A restarted run must
+    /// write the same files, bit for bit, as the run that did not stop.
+    virtual void
+    serialize_state(base::StateArchive &archive)
+    {
+      (void)archive;
+    }
+
     /// Called once after the last step.
     virtual void
     finalize(const View &view)

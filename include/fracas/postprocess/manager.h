@@ -67,6 +67,10 @@ namespace fracas::postprocess
     void
     finalize(const View &view);
 
+    /// statistics.csv and every postprocessor's state (checkpoints).
+    void
+    serialize_state(base::StateArchive &archive);
+
   private:
     std::string                             directory       = "output";
     double                                  output_interval = 0.1;

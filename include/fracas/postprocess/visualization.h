@@ -29,6 +29,14 @@ namespace fracas::postprocess
     std::string
     execute(const View &view, Statistics &statistics) override;
 
+    void
+    serialize_state(base::StateArchive &archive) override
+    {
+      archive.io("records", records);
+      archive.io("n_calls", n_calls);
+      archive.io("counter", counter);
+    }
+
   private:
     std::vector<std::pair<double, std::string>> records;
     unsigned int                                every_n_outputs = 1;
