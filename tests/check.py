@@ -618,6 +618,7 @@ def killed_run_parses(args, command):
     lands while it writes), and check that every file it left parses."""
     import shutil
     import signal
+    from signal_ranks import signal_ranks
     import time
     shutil.rmtree(args.dir, ignore_errors=True)
     log = open(args.dir.rstrip("/") + ".log", "w")
@@ -634,13 +635,7 @@ def killed_run_parses(args, command):
                 break
             time.sleep(0.05)
         alive = process.poll() is None
-        # To every rank, as a batch scheduler does (mpirun, signalled itself,
-        # kills its job after a short grace time); without mpirun, to fracas.
-        launcher = os.path.basename(command[0]) in ("mpirun", "mpiexec", "orterun")
-        ranks = subprocess.run(["pgrep", "-P", str(process.pid)], capture_output=True,
-                               text=True).stdout.split() if launcher else []
-        for pid in ranks or [str(process.pid)]:
-            os.kill(int(pid), signal.SIGKILL if args.signal == "KILL" else signal.SIGTERM)
+        signal_ranks(process, command, signal.SIGKILL if args.signal == "KILL" else signal.SIGTERM)
         code = process.wait(timeout=60)
     finally:
         if process.poll() is None:

@@ -22,6 +22,8 @@ import subprocess
 import sys
 import time
 
+from signal_ranks import signal_ranks
+
 failures = []
 
 
@@ -47,14 +49,7 @@ def stop_by_signal(command, log_name, after, timeout=600):
             break
         time.sleep(0.05)
     alive = process.poll() is None
-    # As a batch scheduler does: the signal to every rank (mpirun itself,
-    # signalled, kills its job after a short grace time instead of
-    # forwarding SIGTERM); without a launcher, to fracas itself.
-    launcher = os.path.basename(command[0]) in ("mpirun", "mpiexec", "orterun")
-    ranks = subprocess.run(["pgrep", "-P", str(process.pid)], capture_output=True,
-                           text=True).stdout.split() if launcher else []
-    for pid in ranks or [str(process.pid)]:
-        os.kill(int(pid), signal.SIGTERM)
+    signal_ranks(process, command, signal.SIGTERM)
     code = process.wait(timeout=120)
     log.close()
     check(alive, f"the run was alive after {after} progress lines when signalled")
