@@ -102,11 +102,12 @@ namespace fracas
     archive.io("last_row", names);
     archive.io("last_row_values", values);
     if (file.is_open())
-      file.flush();
-    std::string text;
-    if (archive.saving() && !name.empty())
-      text = base::read_whole_file(name);
-    archive.io("file", text);
+      {
+        file.flush();
+        if (!archive.saving())
+          file.close(); // serialize_file rewrites it
+      }
+    base::serialize_file(archive, "file", name, !name.empty());
     if (archive.saving())
       return;
     last_row.clear();
@@ -114,9 +115,6 @@ namespace fracas
       last_row.emplace_back(names[i], values[i]);
     if (name.empty())
       return;
-    if (file.is_open())
-      file.close();
-    base::write_whole_file(name, text);
     if (!header.empty())
       file.open(name, std::ios::app);
   }
