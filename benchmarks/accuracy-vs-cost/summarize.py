@@ -11,7 +11,7 @@ rows = list(csv.DictReader(open(sys.argv[1])))
 sem = [r for r in csv.DictReader(l for l in open(os.path.join(sys.argv[2], "sem2dpack_convergence.csv"))
                                   if not l.startswith("#"))
        if r["run"].startswith("g") and float(r["rms_ttau_vs_finest_s"]) > 0 and "_" not in r["run"]]
-# The mean reference rupture time over 0-15 km, the unit of tests/tpv3_compare.py.
+# The mean reference rupture time over 0-15 km, the unit of tests/fault/tpv3_compare.py.
 ref = [l.split(",") for l in open(os.path.join(sys.argv[2], "rupture_time.csv")) if l[0].isdigit()]
 taus = [float(r[2]) for r in ref if 0 <= float(r[0]) <= 15000]
 mean_time = sum(taus) / len(taus)

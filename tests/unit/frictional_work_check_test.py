@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Unit test of tests/frictional_work_check.py: it passes the work of a correct
+"""Unit test of tests/fault/frictional_work_check.py: it passes the work of a correct
 slip-weakening law and fails laws with a sign error or an energy source.
 
 Each synthetic point slips monotonically (uneven increments, as a dynamic
@@ -11,7 +11,7 @@ import os
 import sys
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fault"))
 import frictional_work_check  # noqa: E402
 
 FS, FD, DC, SIGMA = 0.677, 0.525, 0.4, -120e6

@@ -22,7 +22,8 @@ import subprocess
 import sys
 import time
 
-from signal_ranks import signal_ranks
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from signal_ranks import signal_ranks  # noqa: E402
 
 failures = []
 

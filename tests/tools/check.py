@@ -469,7 +469,7 @@ def damage_case(args):
 
 def damage_zone_width_module():
     """contrib/damage_zone_width.py, the users' analysis, so the check measures what they measure."""
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "contrib"))
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
     import damage_zone_width
     return damage_zone_width
 

@@ -1,6 +1,6 @@
 # Copies SOURCE (a README) to COPY with the last digit of every marked
 # figure replaced by the first one's + 1 (388 s -> 389 s), for a ctest that
-# must see tests/claims_check.py fail on it.
+# must see tests/docs/claims_check.py fail on it.
 file(READ ${SOURCE} text)
 string(REGEX MATCH "([0-9])(<!-- figure:)" found "${text}")
 if(NOT found)

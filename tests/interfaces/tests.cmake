@@ -1,0 +1,32 @@
+# --- interface damping (Interfaces/Dashpot fraction) ----------------------------------
+# One interface between two triangles, its spring mode (period measured from
+# the undamped run's jump, 3.33 ms, 61 samples): at beta = 3 its amplitude
+# after 5 periods is below 1 % of the undamped run's first-period amplitude
+# (measured 9.3e-4; beta = 1: 0.11, 2: 0.012); undamped it stays (1.03) and
+# the same check must fail. A plane S wave packet at 10 cells per wavelength
+# keeps its amplitude within 1 % of the undamped run's after 20 wavelengths
+# (measured -0.35 %); Munjiza's bulk damping at 0.1 eta_crit loses 98 % and
+# must fail the same check.
+set(INTERFACES ${CMAKE_CURRENT_LIST_DIR})
+set(DASHPOT_CHECK ${Python3_EXECUTABLE} ${INTERFACES}/dashpot_check.py)
+set(SPRING_MODE ${FRACAS} ${INTERFACES}/spring-mode.prm --set "Mesh/File name=${INTERFACES}/two-cells.msh"
+  --set "Time/CFL number=0.05" --set "Time/End time=0.04")
+fracas_run(interfaces/spring-mode-undamped-run output-spring-mode-0 ${SPRING_MODE} --output output-spring-mode-0)
+fracas_run(interfaces/spring-mode-damped-run output-spring-mode-3 ${SPRING_MODE}
+  --set "Interfaces/Dashpot fraction=3" --output output-spring-mode-3)
+fracas_check(interfaces/dashpot-damps-spring-mode
+  "interfaces/spring-mode-undamped-run;interfaces/spring-mode-damped-run"
+  ${DASHPOT_CHECK} spring-mode output-spring-mode-3 --reference output-spring-mode-0 --periods 5 --max-ratio 0.01)
+fracas_must_fail(interfaces/undamped-spring-mode-fails interfaces/spring-mode-undamped-run "spring mode's amplitude after .* periods"
+  ${DASHPOT_CHECK} spring-mode output-spring-mode-0 --reference output-spring-mode-0 --periods 5 --max-ratio 0.01)
+set(PLANE_S_LONG ${FRACAS} ${INTERFACES}/plane-s-20-wavelengths.prm)
+fracas_run(interfaces/plane-s-undamped-run output-plane-s-long-0 ${PLANE_S_LONG} --output output-plane-s-long-0)
+fracas_run(interfaces/plane-s-dashpot-run output-plane-s-long-3 ${PLANE_S_LONG}
+  --set "Interfaces/Dashpot fraction=3" --output output-plane-s-long-3)
+fracas_run(interfaces/plane-s-bulk-damped-run output-plane-s-long-bulk ${PLANE_S_LONG}
+  --set "Damping/Viscous fraction=0.1" --output output-plane-s-long-bulk)
+fracas_check(interfaces/dashpot-spares-plane-s-wave
+  "interfaces/plane-s-undamped-run;interfaces/plane-s-dashpot-run"
+  ${DASHPOT_CHECK} plane-wave output-plane-s-long-3 --reference output-plane-s-long-0 --station 0 --max-loss 0.01)
+fracas_must_fail(interfaces/bulk-damping-fails-plane-s-wave "interfaces/plane-s-undamped-run;interfaces/plane-s-bulk-damped-run" "peak .u_y. within 1 %"
+  ${DASHPOT_CHECK} plane-wave output-plane-s-long-bulk --reference output-plane-s-long-0 --station 0 --max-loss 0.01)
