@@ -73,7 +73,7 @@ namespace fracas
         length_scale = r0;
         discretization->scale_lengths(length_scale);
       }
-    Constants constants = initial_stress_model->constants();
+    Constants constants = initial_stress_model->scene_constants();
     constants["cs"]     = material.c_s;
     constants["cp"]     = material.c_p;
     interfaces.parse_parameters(prm, constants);
@@ -90,8 +90,7 @@ namespace fracas
       parameters_text = text.str();
     }
     postprocessors.parse_parameters(prm, constants);
-    postprocessors.check_required_laws(interfaces.has_fault_law(),
-                                       interfaces.has_breakable_law());
+    postprocessors.check_required_fields(interfaces);
   }
 
   void
@@ -108,7 +107,6 @@ namespace fracas
                                  [this](bool on_fault, double x, double y) {
                                    return interfaces.classify(on_fault, x, y);
                                  });
-      discretization->clear_face_tags();
       sigma0 = initial_stress_model->stress();
       interfaces.initialize(offline, material, sigma0);
       energy_volume = core::locate_energy_volume(offline, comm);
@@ -172,6 +170,7 @@ namespace fracas
     // at t = 0 (F_0 included) before the postprocessors first look at it.
     const bool accounting = postprocessors.needs_energy_accounting();
     interfaces.set_accounting(accounting);
+    interfaces.check_declared_fields();
     integrator->set_accounting(accounting);
     initial_conditions.apply(offline,
                              integrator->displacement(),

@@ -9,7 +9,7 @@ namespace fracas::core
 {
   TimeIntegrator::TimeIntegrator(const OfflineData        &data,
                                  ElasticOperator          &op,
-                                 const Couplings          &couplings,
+                                 Couplings                &couplings,
                                  const BoundaryConditions &boundary,
                                  const PointSource        &source,
                                  GhostExchange            &exchange,

@@ -100,7 +100,7 @@ namespace fracas::initial_stress
     }
 
     std::map<std::string, double>
-    constants() const override
+    scene_constants() const override
     {
       return {{"R0", state.r0},
               {"Dc", state.critical_slip},

@@ -26,11 +26,8 @@ namespace fracas::initial_stress
                    const core::Material     &material)
   {
     prm.enter_subsection("Initial stress");
-    const std::string model  = prm.get("Model");
-    auto              result = Registry::create(model, "Initial stress/Model");
-    prm.enter_subsection(model);
-    result->parse_parameters(prm);
-    prm.leave_subsection();
+    auto result = Registry::create_parsed(
+      prm, prm.get("Model"), "Initial stress/", "Initial stress/Model", {});
     prm.leave_subsection();
     result->initialize(material);
     return result;

@@ -77,19 +77,18 @@ namespace fracas::interfaces
     void
     parse_parameters(dealii::ParameterHandler &prm) override
     {
-      const std::string path                = "Interfaces/cohesive/";
-      const char       *names[n_parameters] = {"Tensile strength",
-                                               "Shear strength",
-                                               "Mode I fracture energy",
-                                               "Mode II fracture energy",
-                                               "Static friction",
-                                               "Dynamic friction",
-                                               "Critical slip distance",
-                                               "Damage delay"};
+      const char *names[n_parameters] = {"Tensile strength",
+                                         "Shear strength",
+                                         "Mode I fracture energy",
+                                         "Mode II fracture energy",
+                                         "Static friction",
+                                         "Dynamic friction",
+                                         "Critical slip distance",
+                                         "Damage delay"};
       for (unsigned int k = 0; k < n_parameters; ++k)
         {
           expressions[k]     = prm.get(names[k]);
-          parameter_names[k] = path + names[k];
+          parameter_names[k] = parameter(names[k]);
           (void)parse_expression(parameter_names[k], expressions[k], constants);
         }
       loading_factor = prm.get_double("Elastic loading factor");
@@ -122,14 +121,31 @@ namespace fracas::interfaces
       dashpot_traction.assign(damped ? 2 * n : 0, 0.0);
       dashpot_work.assign(damped ? n : 0, 0.0);
       if (damped)
-        add_field("dashpot_work", &dashpot_work);
+        add_field(Field::dashpot_work, &dashpot_work);
       if (on)
         {
-          add_field("mode_one_work", &mode_one);
-          add_field("mode_two_work", &mode_two);
-          add_field("frictional_work", &friction_work);
-          add_field("heat", &heat);
+          add_field(Field::mode_one_work, &mode_one);
+          add_field(Field::mode_two_work, &mode_two);
+          add_field(Field::frictional_work, &friction_work);
+          add_field(Field::heat, &heat);
         }
+    }
+
+    /// (dashpot_work only where the dashpot acts: not declared.)
+    void
+    declare_law_fields(FieldSet &set) const
+    {
+      for (const Field f : {Field::damage,
+                            Field::damage_type,
+                            Field::activation_time,
+                            Field::opening,
+                            Field::slip})
+        set.add(f);
+      for (const Field f : {Field::mode_one_work,
+                            Field::mode_two_work,
+                            Field::frictional_work,
+                            Field::heat})
+        set.add_with_accounting(f);
     }
 
     std::size_t
@@ -169,13 +185,13 @@ namespace fracas::interfaces
                               return c.damage_delay > 0;
                             });
       largest_opening.assign(delayed ? n : 0, 0.0);
-      add_field("damage", &damage);
-      add_field("damage_type", &damage_type);
-      add_field("activation_time", &activation);
+      add_field(Field::damage, &damage);
+      add_field(Field::damage_type, &damage_type);
+      add_field(Field::activation_time, &activation);
       // Opening and slip are kept up to date where the cohesion weakens
       // (D > 0), the points the fracture output shows.
-      add_field("opening", &opening_out);
-      add_field("slip", &slip_out);
+      add_field(Field::opening, &opening_out);
+      add_field(Field::slip, &slip_out);
     }
 
     void

@@ -9,6 +9,7 @@
 #include <fracas/interfaces/interface_system.h>
 
 #include <iomanip>
+#include <stdexcept>
 
 namespace fracas::interfaces
 {
@@ -31,12 +32,8 @@ namespace fracas::interfaces
                const std::string &parameter,
                const Constants   &constants)
     {
-      auto law = Registry::create(name, parameter);
-      law->set_constants(constants);
-      prm.enter_subsection(name);
-      law->parse_parameters(prm);
-      prm.leave_subsection();
-      return law;
+      return Registry::create_parsed(
+        prm, name, "Interfaces/", parameter, constants);
     }
   } // namespace
 
@@ -250,7 +247,7 @@ namespace fracas::interfaces
   }
 
   void
-  InterfaceSystem::add_forces(const ForceInput &input, double *force) const
+  InterfaceSystem::add_forces(const ForceInput &input, double *force)
   {
     // Glue, breakable, then the fault: a split-node fault needs every other
     // force on its nodes.
@@ -299,17 +296,40 @@ namespace fracas::interfaces
     return sum;
   }
 
+  const std::string &
+  InterfaceSystem::law_name(const core::InterfaceClass c) const
+  {
+    return c == core::InterfaceClass::fault     ? fault_name :
+           c == core::InterfaceClass::breakable ? breakable_name :
+                                                  glue_name;
+  }
+
+  void
+  InterfaceSystem::check_declared_fields() const
+  {
+    for (unsigned int c = 0; c < core::n_interface_classes; ++c)
+      if (laws[c])
+        {
+          const FieldSet declared = laws[c]->declared_fields();
+          for (std::size_t f = 0; f < n_fields; ++f)
+            if (declared.provides(Field(f), accounting) &&
+                laws[c]->field(Field(f)) == nullptr)
+              throw std::logic_error(
+                "Interfaces: the law `" + law_name(core::InterfaceClass(c)) +
+                "' declares the field `" + field_name(Field(f)) +
+                "' but did not register it.");
+        }
+  }
+
   void
   InterfaceSystem::serialize_state(base::StateArchive &archive)
   {
     base::StateArchive::Scope scope(archive, "interfaces");
-    static const char        *class_names[core::n_interface_classes] = {"fault",
-                                                                        "breakable",
-                                                                        "glue"};
     for (unsigned int c = 0; c < core::n_interface_classes; ++c)
       if (laws[c])
         {
-          base::StateArchive::Scope law_scope(archive, class_names[c]);
+          base::StateArchive::Scope law_scope(
+            archive, core::class_name(static_cast<core::InterfaceClass>(c)));
           laws[c]->serialize_state(archive);
         }
     surface->serialize_state(archive);

@@ -1,5 +1,5 @@
 // The main fault: linear slip-weakening friction with FDEM elastic loading
-// (doc/model.md, section 3), and the nucleation plugins.
+// (doc/model.md, section 3); its nucleation models are in nucleation.cc.
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
@@ -19,158 +19,6 @@
 namespace fracas::interfaces
 {
   namespace Patterns = dealii::Patterns;
-
-  // ---------------------------------------------------------------- nucleation
-
-  class NoNucleation : public Nucleation
-  {
-  public:
-    static void
-    declare_parameters(dealii::ParameterHandler &)
-    {}
-
-    void
-    apply(double, double, double &, double &, double) const override
-    {}
-  };
-
-  /// TPV3: a higher initial shear traction on a patch |x| <= half-length.
-  class Overstress : public Nucleation
-  {
-  public:
-    static void
-    declare_parameters(dealii::ParameterHandler &prm)
-    {
-      prm.declare_entry("Half-length",
-                        "1500",
-                        Patterns::Double(0),
-                        "The patch is |x| <= this [m].");
-      prm.declare_entry(
-        "Shear traction",
-        "81.6e6",
-        Patterns::Double(0),
-        "Initial shear traction inside the patch, in the direction of tau0 [Pa].");
-    }
-
-    void
-    parse_parameters(dealii::ParameterHandler &prm, const Constants &) override
-    {
-      half_length = prm.get_double("Half-length");
-      traction    = prm.get_double("Shear traction");
-    }
-
-    void
-    apply(const double x, double, double &tau0, double &, double) const override
-    {
-      if (std::abs(x) <= half_length * (1 + 1e-12))
-        tau0 = (tau0 < 0 ? -traction : traction);
-    }
-
-  private:
-    double half_length = 1500, traction = 81.6e6;
-  };
-
-  /**
-   * The paper's patch |x| <= L_c / 2 whose static friction is just below
-   * tau0 / (-sigma_n): a step, or (smooth) with Gaussian flanks beyond the
-   * edges, which avoids wing cracks at the patch edges for large S.
-   */
-  class WeakPatch : public Nucleation
-  {
-  public:
-    explicit WeakPatch(const bool smooth = false)
-      : smooth(smooth)
-    {}
-
-    static void
-    declare_parameters(dealii::ParameterHandler &prm)
-    {
-      prm.declare_entry(
-        "Length",
-        "1612",
-        Patterns::Anything(),
-        "The patch length L [m], an expression that may use the initial-stress model's "
-        "constants: `Lc' the Griffith length 4 mu G / (pi (1-nu) (tau0-tau_r)^2) "
-        "(e.g. `1.2*Lc'), `LcPR' the Palmer & Rice L_c = (1+nu)/pi (tau_p - tau_r) mu "
-        "D_c / (tau0 - tau_r)^2, `R0'. The depth model prints both lengths.");
-      prm.declare_entry(
-        "Friction ratio",
-        "0.999",
-        Patterns::Double(0, 1),
-        "f_s inside = ratio * tau0 / (-sigma_n) [-] (the smooth version: at the centre).");
-    }
-
-    void
-    parse_parameters(dealii::ParameterHandler &prm,
-                     const Constants          &constants) override
-    {
-      length =
-        evaluate_expression("Interfaces/slip weakening/Nucleation/.../Length",
-                            prm.get("Length"),
-                            constants);
-      require(length > 0,
-              "Interfaces/slip weakening/Nucleation/.../Length = " +
-                format_number(length) + " m: must be > 0.");
-      ratio = prm.get_double("Friction ratio");
-    }
-
-    void
-    apply(const double x,
-          const double sigma_n,
-          double      &tau0,
-          double      &static_friction,
-          const double dynamic_friction) const override
-    {
-      const double inside =
-        std::max(dynamic_friction,
-                 ratio * std::abs(tau0) / std::max(-sigma_n, 1e-300));
-      if (!smooth)
-        {
-          if (std::abs(x) <= 0.5 * length)
-            static_friction = inside;
-          return;
-        }
-      // The patch with Gaussian flanks: f_s inside |x| <= L_c / 2, rising
-      // as exp(-(d / w)^2), d the distance beyond the edge, w = L_c / 10,
-      // so the strength has no jump (and no kink) at the patch edges.
-      const double width    = 0.1 * length;
-      const double distance = std::max(0.0, std::abs(x) - 0.5 * length);
-      const double weight = std::exp(-(distance * distance) / (width * width));
-      static_friction = static_friction - (static_friction - inside) * weight;
-    }
-
-  protected:
-    bool   smooth = false;
-    double length = 1612, ratio = 0.999;
-  };
-
-  class SmoothWeakPatch : public WeakPatch
-  {
-  public:
-    SmoothWeakPatch()
-      : WeakPatch(true)
-    {}
-  };
-
-  FRACAS_REGISTER_PLUGIN(Nucleation, NoNucleation, "none", "No nucleation.")
-  FRACAS_REGISTER_PLUGIN(
-    Nucleation,
-    Overstress,
-    "overstress",
-    "TPV3: the initial shear traction is raised on |x| <= Half-length.")
-  FRACAS_REGISTER_PLUGIN(
-    Nucleation,
-    WeakPatch,
-    "weak patch",
-    "The paper's patch |x| <= L_c/2 with f_s just below tau0 / (-sigma_n) (a step).")
-  FRACAS_REGISTER_PLUGIN(
-    Nucleation,
-    SmoothWeakPatch,
-    "smooth weak patch",
-    "The weak patch with Gaussian flanks (f_s rises as exp(-(d/w)^2) beyond |x| = L_c/2, "
-    "w = L_c/10): no strength jump, so no wing cracks at the patch edges for large S.")
-
-  // -------------------------------------------------------------- fault law
 
   /**
    * Linear slip weakening on the total normal traction, no cohesion, FDEM
@@ -236,7 +84,6 @@ namespace fracas::interfaces
     void
     parse_parameters(dealii::ParameterHandler &prm) override
     {
-      const std::string path = "Interfaces/slip weakening/";
       for (const auto &[name, target] :
            {std::pair<const char *, std::string *>{"Static friction",
                                                    &fs_expression},
@@ -244,17 +91,18 @@ namespace fracas::interfaces
             {"Critical slip distance", &dc_expression}})
         {
           *target = prm.get(name);
-          (void)parse_expression(path + name, *target, constants);
+          (void)parse_expression(parameter(name), *target, constants);
         }
       split          = prm.get("Traction") == "split nodes";
       loading_factor = prm.get_double("Elastic loading factor");
       threshold      = prm.get_double("Slip rate threshold");
       prm.enter_subsection("Nucleation");
-      const std::string model = prm.get("Model");
-      nucleation = NucleationRegistry::create(model, path + "Nucleation/Model");
-      prm.enter_subsection(model);
-      nucleation->parse_parameters(prm, constants);
-      prm.leave_subsection();
+      nucleation =
+        NucleationRegistry::create_parsed(prm,
+                                          prm.get("Model"),
+                                          parameter("Nucleation/"),
+                                          parameter("Nucleation/Model"),
+                                          constants);
       prm.leave_subsection();
     }
 
@@ -291,11 +139,29 @@ namespace fracas::interfaces
         v->assign(n, 0.0);
       if (on)
         {
-          add_field("frictional_work", &friction_work);
-          add_field("heat", &heat);
-          add_field("normal_slip_integral", &normal_slip_integral);
-          add_field("normal_weakening_integral", &normal_weakening_integral);
+          add_field(Field::frictional_work, &friction_work);
+          add_field(Field::heat, &heat);
+          add_field(Field::normal_slip_integral, &normal_slip_integral);
+          add_field(Field::normal_weakening_integral,
+                    &normal_weakening_integral);
         }
+    }
+
+    void
+    declare_law_fields(FieldSet &set) const
+    {
+      for (const Field f : {Field::slip,
+                            Field::slip_rate,
+                            Field::slip_path,
+                            Field::peak_strength,
+                            Field::time_peak_strength,
+                            Field::time_slip_rate})
+        set.add(f);
+      for (const Field f : {Field::frictional_work,
+                            Field::heat,
+                            Field::normal_slip_integral,
+                            Field::normal_weakening_integral})
+        set.add_with_accounting(f);
     }
 
     // The point-law contract (see PointLaw).
@@ -303,14 +169,16 @@ namespace fracas::interfaces
     initialize_points()
     {
       const std::size_t n    = points->n();
-      const std::string path = "Interfaces/slip weakening/";
-      const auto        fs_function =
-        parse_expression(path + "Static friction", fs_expression, constants);
-      const auto fd_function =
-        parse_expression(path + "Dynamic friction", fd_expression, constants);
-      const auto dc_function = parse_expression(path + "Critical slip distance",
-                                                dc_expression,
+      const auto fs_function = parse_expression(parameter("Static friction"),
+                                                fs_expression,
                                                 constants);
+      const auto fd_function = parse_expression(parameter("Dynamic friction"),
+                                                fd_expression,
+                                                constants);
+      const auto dc_function =
+        parse_expression(parameter("Critical slip distance"),
+                         dc_expression,
+                         constants);
       const auto &fs = *fs_function, &fd = *fd_function, &dc = *dc_function;
       for (auto *v : {&friction_s,
                       &friction_d,
@@ -352,10 +220,9 @@ namespace fracas::interfaces
               double f_s = fs.value(x), f_d = fd.value(x), tau = frame.tau0[p];
               const double d_c = dc.value(x);
               if (!(d_c > 0))
-                throw InputError(
-                  "Interfaces/slip weakening/Critical slip distance: must be > 0, is " +
-                  format_number(d_c) + " m at x = " + format_number(x[0]) +
-                  " m.");
+                throw InputError(parameter("Critical slip distance") +
+                                 ": must be > 0, is " + format_number(d_c) +
+                                 " m at x = " + format_number(x[0]) + " m.");
               nucleation->apply(x[0], frame.sigma_n0[p], tau, f_s, f_d);
               sum[0] += f_s;
               sum[1] += f_d;
@@ -368,12 +235,12 @@ namespace fracas::interfaces
           frame.tau0[p]    = sum[3] / n_samples;
           peak_strength[p] = friction_s[p] * std::max(0.0, -frame.sigma_n0[p]);
         }
-      add_field("slip", &slip);
-      add_field("slip_rate", &slip_rate);
-      add_field("slip_path", &slip_path);
-      add_field("peak_strength", &peak_strength);
-      add_field("time_peak_strength", &time_peak);
-      add_field("time_slip_rate", &time_rate);
+      add_field(Field::slip, &slip);
+      add_field(Field::slip_rate, &slip_rate);
+      add_field(Field::slip_path, &slip_path);
+      add_field(Field::peak_strength, &peak_strength);
+      add_field(Field::time_peak_strength, &time_peak);
+      add_field(Field::time_slip_rate, &time_rate);
     }
 
     std::array<double, 2>

@@ -330,12 +330,6 @@ namespace fracas::mesh
   }
 
   void
-  Discretization::clear_face_tags()
-  {
-    tria->set_all_manifold_ids(numbers::flat_manifold_id);
-  }
-
-  void
   Discretization::setup(std::ostream &log)
   {
     const unsigned int n_ranks =

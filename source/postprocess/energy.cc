@@ -1,5 +1,8 @@
 #include <deal.II/base/mpi.h>
 
+#include <fracas/core/elastic_operator.h>
+#include <fracas/core/time_integrator.h>
+#include <fracas/interfaces/interface_system.h>
 #include <fracas/postprocess/interface.h>
 
 #include <algorithm>

@@ -6,6 +6,9 @@
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
 #include <fracas/core/constant_strain.h>
+#include <fracas/core/elastic_operator.h>
+#include <fracas/core/time_integrator.h>
+#include <fracas/interfaces/interface_system.h>
 #include <fracas/postprocess/interface.h>
 
 #include <array>
@@ -59,16 +62,24 @@ namespace fracas::postprocess
 
     using Terms = std::array<double, n_terms>;
 
-    /// A per-point field of a law, which must exist (accounting is on).
-    const std::vector<double> &
-    field_of(const interfaces::InterfaceLaw &law, const std::string &name)
+    /// The fields read from each point law (with accounting, declared:
+    /// checked at --validate), if the class has a law.
+    std::vector<interfaces::FieldNeed>
+    point_law_fields()
     {
-      const auto *f = law.field(name);
-      if (f == nullptr)
-        throw std::logic_error("energy budget: the interface law has no "
-                               "per-point field '" +
-                               name + "'");
-      return *f;
+      using interfaces::Field;
+      std::vector<interfaces::FieldNeed> needs;
+      for (const auto c :
+           {core::InterfaceClass::fault, core::InterfaceClass::breakable})
+        for (const Field f : {Field::dissipated,
+                              Field::frictional_work,
+                              Field::heat,
+                              Field::initial_shear_traction})
+          needs.push_back({c, f, true});
+      needs.push_back({core::InterfaceClass::fault, Field::slip, true});
+      for (const Field f : {Field::mode_one_work, Field::mode_two_work})
+        needs.push_back({core::InterfaceClass::breakable, f, true});
+      return needs;
     }
   } // namespace
 
@@ -116,20 +127,24 @@ namespace fracas::postprocess
     void
     parse_parameters(ParameterHandler &prm) override
     {
-      critical_slip = evaluate_expression(
-        "Postprocessors/energy budget/Critical slip distance",
-        prm.get("Critical slip distance"),
-        constants);
-      friction_drop =
-        evaluate_expression("Postprocessors/energy budget/Friction drop",
-                            prm.get("Friction drop"),
-                            constants);
+      critical_slip = evaluate_expression(parameter("Critical slip distance"),
+                                          prm.get("Critical slip distance"),
+                                          constants);
+      friction_drop = evaluate_expression(parameter("Friction drop"),
+                                          prm.get("Friction drop"),
+                                          constants);
     }
 
     bool
     needs_energy_accounting() const override
     {
       return true;
+    }
+
+    std::vector<interfaces::FieldNeed>
+    required_fields() const override
+    {
+      return point_law_fields();
     }
 
     void
@@ -366,22 +381,24 @@ namespace fracas::postprocess
             continue;
           const auto &points =
             view.offline_data().points[static_cast<unsigned>(c)];
-          const bool  fault    = c == core::InterfaceClass::fault;
-          const auto &work     = field_of(*law, "dissipated");
-          const auto &friction = field_of(*law, "frictional_work");
-          const auto &heat     = field_of(*law, "heat");
+          const bool fault = c == core::InterfaceClass::fault;
+          using interfaces::Field;
+          const auto &work     = *law->field(Field::dissipated);
+          const auto &friction = *law->field(Field::frictional_work);
+          const auto &heat     = *law->field(Field::heat);
           const auto *mode_one =
-            fault ? nullptr : &field_of(*law, "mode_one_work");
+            fault ? nullptr : law->field(Field::mode_one_work);
           const auto *mode_two =
-            fault ? nullptr : &field_of(*law, "mode_two_work");
-          const auto *ruptured = fault ? law->field("time_slip_rate") : nullptr;
-          const auto &tau0     = field_of(*law, "initial_shear_traction");
-          const auto *slip     = fault ? &field_of(*law, "slip") : nullptr;
+            fault ? nullptr : law->field(Field::mode_two_work);
+          const auto *ruptured =
+            fault ? law->field(Field::time_slip_rate) : nullptr;
+          const auto &tau0 = *law->field(Field::initial_shear_traction);
+          const auto *slip = fault ? law->field(Field::slip) : nullptr;
           // An edge point on S_0 is outside V_0; a split-node vertex there
           // counts with the share of its length inside (the law's
           // volume_share), the rest of its work crossing S_0 (surface_work()).
-          const auto *volume_share = law->field("volume_share");
-          const auto *dashpot      = law->field("dashpot_work");
+          const auto *volume_share = law->field(Field::volume_share);
+          const auto *dashpot      = law->field(Field::dashpot_work);
           for (std::size_t p = 0; p < points.n(); ++p)
             {
               if (!points.reported[p])

@@ -5,6 +5,9 @@
 
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
+#include <fracas/core/elastic_operator.h>
+#include <fracas/core/time_integrator.h>
+#include <fracas/interfaces/interface_system.h>
 #include <fracas/postprocess/interface.h>
 
 #include <cmath>

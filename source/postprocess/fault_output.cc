@@ -5,9 +5,13 @@
 #include <fracas/base/atomic_file.h>
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
+#include <fracas/core/elastic_operator.h>
+#include <fracas/core/time_integrator.h>
+#include <fracas/interfaces/interface_system.h>
 #include <fracas/postprocess/interface.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -34,26 +38,30 @@ namespace fracas::postprocess
       const std::vector<double> &slip, &slip_rate, &shear, &normal, &time_peak,
         &time_rate;
 
+      /// The fields read here (declared by the law: checked at --validate).
+      static constexpr std::array<interfaces::Field, 6> fields = {
+        {interfaces::Field::slip,
+         interfaces::Field::slip_rate,
+         interfaces::Field::shear_traction,
+         interfaces::Field::normal_traction,
+         interfaces::Field::time_peak_strength,
+         interfaces::Field::time_slip_rate}};
+
       static const std::vector<double> &
-      field(const interfaces::InterfaceLaw &law, const std::string &name)
+      field(const interfaces::InterfaceLaw &law, const unsigned int k)
       {
-        const std::vector<double> *f = law.field(name);
-        require(
-          f != nullptr,
-          "Postprocessors/List of postprocessors: `fault' needs the field `" +
-            name + "' of the fault law, which it does not have.");
-        return *f;
+        return *law.field(fields[k]);
       }
 
       explicit FaultPoints(const View &view)
         : x(geometry(view).x)
         , weight(geometry(view).weight)
-        , slip(field(law(view), "slip"))
-        , slip_rate(field(law(view), "slip_rate"))
-        , shear(field(law(view), "shear_traction"))
-        , normal(field(law(view), "normal_traction"))
-        , time_peak(field(law(view), "time_peak_strength"))
-        , time_rate(field(law(view), "time_slip_rate"))
+        , slip(field(law(view), 0))
+        , slip_rate(field(law(view), 1))
+        , shear(field(law(view), 2))
+        , normal(field(law(view), 3))
+        , time_peak(field(law(view), 4))
+        , time_rate(field(law(view), 5))
       {
         const core::Interfaces &in = view.offline_data().interfaces;
         const auto             &g  = geometry(view);
@@ -93,10 +101,13 @@ namespace fracas::postprocess
   class FaultOutput : public Interface
   {
   public:
-    std::vector<std::string>
-    required_laws() const override
+    std::vector<interfaces::FieldNeed>
+    required_fields() const override
     {
-      return {"fault"};
+      std::vector<interfaces::FieldNeed> needs;
+      for (const auto f : FaultPoints::fields)
+        needs.push_back({core::InterfaceClass::fault, f});
+      return needs;
     }
 
     static void
@@ -128,11 +139,11 @@ namespace fracas::postprocess
         receiver_x.push_back(Utilities::string_to_double(x));
       every = prm.get_integer("Every n steps");
       field_interval =
-        evaluate_expression("Postprocessors/fault/Slip rate field interval",
+        evaluate_expression(parameter("Slip rate field interval"),
                             prm.get("Slip rate field interval"),
                             constants);
       require(field_interval >= 0,
-              "Postprocessors/fault/Slip rate field interval: must be >= 0.");
+              parameter("Slip rate field interval") + ": must be >= 0.");
     }
 
     bool
@@ -245,12 +256,26 @@ namespace fracas::postprocess
       // rupture_time.csv and final_slip.csv, and point_state.csv: x and every
       // per-point field of the law, sorted by x.
       std::vector<std::string> names = {"time_peak_strength", "time_slip_rate"};
-      std::vector<const std::vector<double> *> columns;
-      for (const std::string &name : law.field_names())
-        if (name != "time_peak_strength" && name != "time_slip_rate")
+      std::vector<const std::vector<double> *> columns = {
+        law.field(interfaces::Field::time_peak_strength),
+        law.field(interfaces::Field::time_slip_rate)};
+      // The others by name (the order of the files before the fields were
+      // typed).
+      std::vector<std::pair<std::string, const std::vector<double> *>> others;
+      for (std::size_t f = 0; f < interfaces::n_fields; ++f)
+        {
+          const auto field = interfaces::Field(f);
+          if (field != interfaces::Field::time_peak_strength &&
+              field != interfaces::Field::time_slip_rate && law.field(field))
+            others.emplace_back(interfaces::field_name(field),
+                                law.field(field));
+        }
+      std::sort(others.begin(), others.end());
+      for (const auto &[name, column] : others)
+        {
           names.push_back(name);
-      for (const std::string &name : names)
-        columns.push_back(law.field(name));
+          columns.push_back(column);
+        }
       const std::size_t   width = 1 + columns.size();
       std::vector<double> rows;
       for (std::size_t p = 0; p < pts.x.size(); ++p)

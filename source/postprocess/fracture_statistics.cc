@@ -5,6 +5,9 @@
 #include <fracas/base/atomic_file.h>
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
+#include <fracas/core/elastic_operator.h>
+#include <fracas/core/time_integrator.h>
+#include <fracas/interfaces/interface_system.h>
 #include <fracas/postprocess/fractures.h>
 #include <fracas/postprocess/interface.h>
 
@@ -61,10 +64,10 @@ namespace fracas::postprocess
   class FractureStatistics : public Interface
   {
   public:
-    std::vector<std::string>
-    required_laws() const override
+    std::vector<interfaces::FieldNeed>
+    required_fields() const override
     {
-      return {"breakable"};
+      return fracture_fields();
     }
 
     static void
@@ -97,15 +100,12 @@ namespace fracas::postprocess
       positions.clear();
       for (const std::string &x :
            Utilities::split_string_list(prm.get("Profile positions")))
-        positions.push_back(evaluate_expression(
-          "Postprocessors/fracture statistics/Profile positions",
-          x,
-          constants));
-      half_width = evaluate_expression(
-        "Postprocessors/fracture statistics/Profile half-width",
-        prm.get("Profile half-width"),
-        constants);
-      r0 = constants.count("R0") ? constants.at("R0") : 0.0;
+        positions.push_back(
+          evaluate_expression(parameter("Profile positions"), x, constants));
+      half_width = evaluate_expression(parameter("Profile half-width"),
+                                       prm.get("Profile half-width"),
+                                       constants);
+      r0         = constants.count("R0") ? constants.at("R0") : 0.0;
     }
 
     void

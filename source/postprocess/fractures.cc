@@ -5,6 +5,9 @@
 #include <fracas/base/atomic_file.h>
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
+#include <fracas/core/elastic_operator.h>
+#include <fracas/core/time_integrator.h>
+#include <fracas/interfaces/interface_system.h>
 #include <fracas/postprocess/fractures.h>
 #include <fracas/postprocess/interface.h>
 #include <fracas/postprocess/vtu_writer.h>
@@ -21,6 +24,20 @@ namespace fracas::postprocess
 {
   using namespace dealii;
 
+  std::vector<interfaces::FieldNeed>
+  fracture_fields()
+  {
+    using interfaces::Field;
+    std::vector<interfaces::FieldNeed> needs;
+    for (const Field f : {Field::damage,
+                          Field::damage_type,
+                          Field::activation_time,
+                          Field::slip,
+                          Field::opening})
+      needs.push_back({core::InterfaceClass::breakable, f});
+    return needs;
+  }
+
   std::vector<Fracture>
   collect_fractures(const View &view, const double threshold)
   {
@@ -29,19 +46,16 @@ namespace fracas::postprocess
       law != nullptr,
       "Postprocessors/List of postprocessors: the fracture output needs Interfaces/"
       "Breakable law (not `none').");
-    const auto field = [law](const char *name) -> const std::vector<double> & {
-      const auto *f = law->field(name);
-      require(f != nullptr,
-              std::string("Postprocessors: the breakable law has no field `") +
-                name + "'.");
-      return *f;
-    };
-    const auto &damage = field("damage"), &type = field("damage_type"),
-               &activation = field("activation_time"), &slip = field("slip"),
-               &opening = field("opening");
+    using interfaces::Field;
+    // Declared by the law (checked at --validate: fracture_fields()).
+    const auto &damage     = *law->field(Field::damage),
+               &type       = *law->field(Field::damage_type),
+               &activation = *law->field(Field::activation_time),
+               &slip       = *law->field(Field::slip),
+               &opening    = *law->field(Field::opening);
     // With energy accounting only.
-    const std::vector<double> *mode_one = law->field("mode_one_work"),
-                              *mode_two = law->field("mode_two_work");
+    const std::vector<double> *mode_one = law->field(Field::mode_one_work),
+                              *mode_two = law->field(Field::mode_two_work);
     const core::OfflineData   &data     = view.offline_data();
     const core::Interfaces    &in       = data.interfaces;
     const core::PointGeometry &points =
@@ -103,10 +117,10 @@ namespace fracas::postprocess
   class FractureOutput : public Interface
   {
   public:
-    std::vector<std::string>
-    required_laws() const override
+    std::vector<interfaces::FieldNeed>
+    required_fields() const override
     {
-      return {"breakable"};
+      return fracture_fields();
     }
 
     static void
@@ -237,8 +251,8 @@ namespace fracas::postprocess
     max_interpenetration(const View &view)
     {
       const auto *law = view.interfaces().law(core::InterfaceClass::breakable);
-      const auto &damage  = *law->field("damage");
-      const auto &opening = *law->field("opening");
+      const auto &damage  = *law->field(interfaces::Field::damage);
+      const auto &opening = *law->field(interfaces::Field::opening);
       const auto &points =
         view.offline_data()
           .points[static_cast<unsigned>(core::InterfaceClass::breakable)];

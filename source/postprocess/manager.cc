@@ -3,12 +3,32 @@
 #include <deal.II/base/utilities.h>
 
 #include <fracas/base/parameters.h>
+#include <fracas/core/time_integrator.h>
+#include <fracas/interfaces/interface_system.h>
 #include <fracas/postprocess/manager.h>
 
 #include <filesystem>
 
 namespace fracas::postprocess
 {
+  double
+  View::time() const
+  {
+    return ti.time();
+  }
+
+  unsigned long
+  View::step_number() const
+  {
+    return ti.step_number();
+  }
+
+  double
+  View::time_step() const
+  {
+    return ti.time_step();
+  }
+
   using namespace dealii;
 
   void
@@ -59,28 +79,41 @@ namespace fracas::postprocess
          Utilities::split_string_list(prm.get("List of postprocessors")))
       {
         postprocessors.push_back(
-          Registry::create(name, "Postprocessors/List of postprocessors"));
+          Registry::create_parsed(prm,
+                                  name,
+                                  "Postprocessors/",
+                                  "Postprocessors/List of postprocessors",
+                                  constants));
         names.push_back(name);
-        postprocessors.back()->set_constants(constants);
-        prm.enter_subsection(name);
-        postprocessors.back()->parse_parameters(prm);
-        prm.leave_subsection();
       }
     prm.leave_subsection();
   }
 
   void
-  Manager::check_required_laws(const bool has_fault_law,
-                               const bool has_breakable_law) const
+  Manager::check_required_fields(
+    const interfaces::InterfaceSystem &interfaces) const
   {
+    const bool accounting = needs_energy_accounting();
     for (std::size_t k = 0; k < postprocessors.size(); ++k)
-      for (const std::string &law : postprocessors[k]->required_laws())
+      for (const auto &need : postprocessors[k]->required_fields())
         {
-          const bool fault = law == "fault";
-          require(fault ? has_fault_law : has_breakable_law,
+          const bool fault =
+            need.interface_class == core::InterfaceClass::fault;
+          const std::string key = std::string("Interfaces/") +
+                                  (fault ? "Fault law" : "Breakable law");
+          const interfaces::InterfaceLaw *law =
+            interfaces.law(need.interface_class);
+          if (law == nullptr && need.only_if_law)
+            continue;
+          require(law != nullptr,
                   "Postprocessors/List of postprocessors: `" + names[k] +
-                    "' needs Interfaces/" +
-                    (fault ? "Fault law" : "Breakable law") + " (not `none').");
+                    "' needs " + key + " (not `none').");
+          require(law->declared_fields().provides(need.field, accounting),
+                  "Postprocessors/List of postprocessors: `" + names[k] +
+                    "' needs the field `" + interfaces::field_name(need.field) +
+                    "' of " + key + " = " +
+                    interfaces.law_name(need.interface_class) +
+                    ", which does not provide it.");
         }
   }
 

@@ -6,6 +6,10 @@
 #include <fracas/base/input_error.h>
 #include <fracas/base/mpi_tools.h>
 #include <fracas/base/parameters.h>
+#include <fracas/core/elastic_operator.h>
+#include <fracas/core/point_source.h>
+#include <fracas/core/time_integrator.h>
+#include <fracas/interfaces/interface_system.h>
 #include <fracas/postprocess/interface.h>
 
 #include <algorithm>
@@ -58,7 +62,7 @@ namespace fracas::postprocess
             }
           catch (...)
             {
-              throw InputError("Postprocessors/stations/Points: <" + pair +
+              throw InputError(parameter("Points") + ": <" + pair +
                                "> is not `x, y'.");
             }
         }
@@ -85,10 +89,9 @@ namespace fracas::postprocess
             locator.locate(view.offline_data(), points[s][0], points[s][1]);
           const std::uint64_t best = min_over_ranks(mine, comm);
           require(best != std::numeric_limits<std::uint64_t>::max(),
-                  "Postprocessors/stations/Points: station " +
-                    std::to_string(s) + " at (" + format_number(points[s][0]) +
-                    ", " + format_number(points[s][1]) +
-                    ") m is outside the mesh.");
+                  parameter("Points") + ": station " + std::to_string(s) +
+                    " at (" + format_number(points[s][0]) + ", " +
+                    format_number(points[s][1]) + ") m is outside the mesh.");
           if (mine == best)
             local.push_back(
               {s,

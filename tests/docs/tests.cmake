@@ -13,3 +13,9 @@ fracas_must_fail(docs/changed-readme-figure-check "" "says .* is"
   ${CLAIMS} ${CMAKE_CURRENT_BINARY_DIR}/README-changed.md)
 set_tests_properties(docs/changed-readme-figure-fails PROPERTIES FIXTURES_SETUP docs/changed-readme)
 set_tests_properties(docs/changed-readme-figure-check PROPERTIES FIXTURES_REQUIRED docs/changed-readme)
+
+# The include graph of include/fracas/ has no arrow up its floors
+# (contrib/include_graph.py: a contract includes only data, the parts only
+# what is below them; every header on a floor).
+fracas_test(docs/include-graph-floors ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/contrib/include_graph.py
+  ${PROJECT_SOURCE_DIR} --check)

@@ -30,3 +30,18 @@ fracas_check(interfaces/dashpot-spares-plane-s-wave
   ${DASHPOT_CHECK} plane-wave output-plane-s-long-3 --reference output-plane-s-long-0 --station 0 --max-loss 0.01)
 fracas_must_fail(interfaces/bulk-damping-fails-plane-s-wave "interfaces/plane-s-undamped-run;interfaces/plane-s-bulk-damped-run" "peak .u_y. within 1 %"
   ${DASHPOT_CHECK} plane-wave output-plane-s-long-bulk --reference output-plane-s-long-0 --station 0 --max-loss 0.01)
+
+# The capped spring (source/interfaces/capped_spring.cc, the worked example of
+# a law in one file): the mode I plate with it as the breakable law runs to
+# its end with finite fields and a closed energy balance (no dissipation);
+# the fracture output, which reads the damage it does not provide, is
+# refused at --validate with the field named.
+set(CAPPED --set "Interfaces/Breakable law=capped spring")
+fracas_run(interfaces/capped-spring-plate-run output-capped-spring ${FRACAS}
+  ${CMAKE_CURRENT_SOURCE_DIR}/damage/mode-one-plate.prm ${CAPPED}
+  --set "Postprocessors/List of postprocessors=energy" --output output-capped-spring)
+fracas_check(interfaces/capped-spring-plate interfaces/capped-spring-plate-run ${CHECK} finite-run
+  --max-speed 100 --rtol 1e-3 --end-time 0.03 output-capped-spring)
+fracas_test(interfaces/capped-spring-refused-by-fractures ${CHECK} expect-error
+  --pattern "`fractures' needs the field `damage' of Interfaces/Breakable law = capped spring"
+  -- ${FRACAS} --validate ${CMAKE_CURRENT_SOURCE_DIR}/damage/mode-one-plate.prm ${CAPPED})

@@ -1,4 +1,5 @@
 // Unit tests of the laws: plain C++, no deal.II, compiles in seconds.
+#include <fracas/laws/capped_spring.h>
 #include <fracas/laws/depth_stress.h>
 #include <fracas/laws/fault_point.h>
 #include <fracas/laws/slip_weakening.h>
@@ -502,4 +503,20 @@ TEST(CohesivePointDelay, ModeTwoStrengthFollowsTheEffectiveDamage)
   EXPECT_GE(s.damage, 1 - cohesive_broken_margin);
   EXPECT_NEAR(previous, 0.2 * 20e6, 1e-9 * 0.2 * 20e6); // residual friction
   EXPECT_GT(mode_two, 1.5 * p.mode_two_energy);         // rate dependent
+}
+
+// The capped spring: elastic below the caps, capped above, compression
+// uncapped, and the same traction for the same jump whatever came before.
+TEST(CappedSpring, ElasticBelowCappedAbove)
+{
+  const double cap   = 8e6;
+  const auto   below = capped_spring_traction(5e6, -3e6, cap, cap);
+  EXPECT_DOUBLE_EQ(below.normal, 5e6);
+  EXPECT_DOUBLE_EQ(below.shear, -3e6);
+  const auto above = capped_spring_traction(2e7, -2e7, cap, cap);
+  EXPECT_DOUBLE_EQ(above.normal, cap);
+  EXPECT_DOUBLE_EQ(above.shear, -cap);
+  const auto compressed = capped_spring_traction(-5e8, 1e7, cap, cap);
+  EXPECT_DOUBLE_EQ(compressed.normal, -5e8);
+  EXPECT_DOUBLE_EQ(compressed.shear, cap);
 }

@@ -4,6 +4,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <fracas/base/input_error.h>
+#include <fracas/base/plugin.h>
 
 #include <functional>
 #include <memory>
@@ -16,9 +17,9 @@ namespace fracas
    * The plugins of one area (postprocessor, interface law, friction law, ...),
    * each registered at static-initialisation time with a name and a
    * description. A .prm selects them by name; --print-parameters shows the
-   * descriptions. Every plugin class has a static declare_parameters(prm),
-   * called inside a subsection named after the plugin, and a default
-   * constructor.
+   * descriptions. Every plugin class derives from Plugin and has a static
+   * declare_parameters(prm), called inside a subsection named after the
+   * plugin, and a default constructor.
    */
   template <typename Interface>
   class PluginRegistry
@@ -43,12 +44,6 @@ namespace fracas
     {
       entries_().push_back(Entry{name, description, declare, create});
       return true;
-    }
-
-    static const std::vector<Entry> &
-    entries()
-    {
-      return entries_();
     }
 
     /// Names joined by '|', for Patterns::Selection and
@@ -93,6 +88,27 @@ namespace fracas
           return e.create();
       throw InputError(parameter_name + ": no plugin named <" + name +
                        ">; known: " + names());
+    }
+
+    /**
+     * Creates the plugin @p name (the value of the selecting parameter @p
+     * selector, for the message if there is none of that name), gives it
+     * the @p constants, and has it read its subsection @p name of the
+     * section that @p prm is in, whose path is @p section ("Interfaces/").
+     */
+    static std::unique_ptr<Interface>
+    create_parsed(dealii::ParameterHandler &prm,
+                  const std::string        &name,
+                  const std::string        &section,
+                  const std::string        &selector,
+                  const Constants          &constants)
+    {
+      std::unique_ptr<Interface> plugin = create(name, selector);
+      plugin->set_context(constants, section + name + "/");
+      prm.enter_subsection(name);
+      plugin->parse_parameters(prm);
+      prm.leave_subsection();
+      return plugin;
     }
 
   private:

@@ -32,7 +32,7 @@ namespace fracas::core
     virtual ~Couplings() = default;
 
     virtual void
-    add_forces(const ForceInput &input, double *force) const = 0;
+    add_forces(const ForceInput &input, double *force) = 0;
 
     virtual bool
     needs_cell_stress() const = 0;

@@ -97,13 +97,6 @@ namespace fracas::core
     {
       return cell_minus.size();
     }
-
-    std::uint32_t
-    n_of_class(InterfaceClass c) const
-    {
-      const auto k = static_cast<unsigned>(c);
-      return begin[k + 1] - begin[k];
-    }
   };
 
   /**

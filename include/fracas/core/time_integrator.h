@@ -61,7 +61,7 @@ namespace fracas::core
   public:
     TimeIntegrator(const OfflineData        &data,
                    ElasticOperator          &op,
-                   const Couplings          &couplings,
+                   Couplings                &couplings,
                    const BoundaryConditions &boundary,
                    const PointSource        &source,
                    GhostExchange            &exchange,
@@ -93,16 +93,6 @@ namespace fracas::core
     time_step() const
     {
       return dt;
-    }
-    double
-    stable_time_step() const
-    {
-      return stable.stable_dt;
-    }
-    const TimeParameters &
-    parameters() const
-    {
-      return time_parameters;
     }
     /// End time reached or the step limit.
     bool
@@ -230,7 +220,7 @@ namespace fracas::core
 
     const OfflineData        &data;
     ElasticOperator          &op; ///< its Kelvin-Voigt time is set here
-    const Couplings          &couplings;
+    Couplings                &couplings;
     const BoundaryConditions &boundary;
     const PointSource        &source;
     GhostExchange            &exchange;

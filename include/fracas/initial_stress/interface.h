@@ -19,17 +19,9 @@ namespace fracas::initial_stress
    * solution is the change from it (initial strain zero). The laws that need
    * total tractions add sigma0 . n.
    */
-  class Interface
+  class Interface : public Plugin
   {
   public:
-    virtual ~Interface() = default;
-
-    virtual void
-    parse_parameters(dealii::ParameterHandler &prm)
-    {
-      (void)prm;
-    }
-
     /// Called once with the medium; may derive quantities from it.
     virtual void
     initialize(const core::Material &material)
@@ -52,7 +44,7 @@ namespace fracas::initial_stress
     /// Named constants for the .prm's expressions (R0, Dc, Lc, ... [SI]);
     /// none by default.
     virtual std::map<std::string, double>
-    constants() const
+    scene_constants() const
     {
       return {};
     }

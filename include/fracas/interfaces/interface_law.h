@@ -8,6 +8,7 @@
 #include <fracas/core/energy_volume.h>
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
+#include <fracas/interfaces/fields.h>
 
 #include <array>
 #include <cmath>
@@ -82,26 +83,9 @@ namespace fracas::interfaces
    * solution is the change from the initial state, so a law that needs the
    * total traction adds sigma0 . n itself and applies only the change.
    */
-  class InterfaceLaw
+  class InterfaceLaw : public Plugin
   {
   public:
-    virtual ~InterfaceLaw() = default;
-
-    /// The named constants the law's expressions may use (set before
-    /// parse_parameters()).
-    void
-    set_constants(const std::map<std::string, double> &c)
-    {
-      constants = c;
-    }
-
-    /// Reads the parameters; prm is inside the law's subsection.
-    virtual void
-    parse_parameters(dealii::ParameterHandler &prm)
-    {
-      (void)prm;
-    }
-
     virtual void
     initialize(const Setup &setup_)
     {
@@ -269,48 +253,27 @@ namespace fracas::interfaces
       return 0;
     }
 
-    /// The total traction sigma0 . n + change at point q of interface i [Pa].
-    void
-    total_traction(const std::uint32_t i,
-                   const unsigned int  q,
-                   const double       *u,
-                   double              t[2]) const
-    {
-      traction_change(i, q, u, t);
-      const double nx = setup.data->interfaces.normal[2 * std::size_t(i)];
-      const double ny = setup.data->interfaces.normal[2 * std::size_t(i) + 1];
-      const auto  &s  = setup.initial_stress;
-      t[0] += s[0] * nx + s[2] * ny;
-      t[1] += s[2] * nx + s[1] * ny;
-    }
-
-    /// Names of the per-point fields (point laws), for output by name.
-    virtual std::vector<std::string>
-    field_names() const
+    /// The per-point fields the law provides (point laws; known after
+    /// parse_parameters()).
+    virtual FieldSet
+    declared_fields() const
     {
       return {};
     }
 
-    /// A per-point field by name (one value per point of the class's
-    /// PointGeometry), or nullptr if the law has none of that name (or it
-    /// exists only with accounting, which is off).
+    /// A per-point field (one value per point of the class's
+    /// PointGeometry), or nullptr if the law has none (or it exists only
+    /// with accounting, which is off).
     virtual const std::vector<double> *
-    field(const std::string &name) const
+    field(const Field f) const
     {
-      (void)name;
+      (void)f;
       return nullptr;
     }
 
-    const Setup &
-    setup_data() const
-    {
-      return setup;
-    }
-
   protected:
-    Setup                         setup;
-    bool                          accounting = false;
-    std::map<std::string, double> constants;
+    Setup setup;
+    bool  accounting = false;
   };
 
   /// The law of the intact interfaces that never break (class glue).

@@ -80,7 +80,7 @@ namespace fracas::interfaces
 
     /// Adds the forces of every class.
     void
-    add_forces(const ForceInput &input, double *force) const override;
+    add_forces(const ForceInput &input, double *force) override;
 
     void
     add_stiffness_row_sums(const std::vector<double> &mass,
@@ -112,6 +112,15 @@ namespace fracas::interfaces
     {
       return laws[static_cast<unsigned>(c)].get();
     }
+
+    /// The name the .prm selects for the law of a class ("none": no law).
+    const std::string &
+    law_name(core::InterfaceClass c) const;
+
+    /// Fails (std::logic_error, a law's defect) when a law has not
+    /// registered a field it declares (after set_accounting()).
+    void
+    check_declared_fields() const;
 
     /// Whether the scene selects a law for the class (known once the
     /// parameters are read).

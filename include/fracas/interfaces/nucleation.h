@@ -10,19 +10,9 @@ namespace fracas::interfaces
    * Nucleation: modifies the initial shear traction tau0 and the static
    * friction f_s along the fault (doc/model.md, section 3.4).
    */
-  class Nucleation
+  class Nucleation : public Plugin
   {
   public:
-    virtual ~Nucleation() = default;
-
-    /// Reads the parameters; the expressions may use the named @p constants.
-    virtual void
-    parse_parameters(dealii::ParameterHandler &prm, const Constants &constants)
-    {
-      (void)prm;
-      (void)constants;
-    }
-
     /// @p sigma_n: initial normal traction (< 0), @p tau0 initial shear
     /// traction, at x [m].
     virtual void

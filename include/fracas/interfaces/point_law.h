@@ -315,6 +315,7 @@ namespace fracas::interfaces
    *   template <bool energy> PointTraction split_point(std::size_t p, double
    *   trial_normal, double trial_shear, double opening, double slip), the
    *   point function on vertex points (split nodes, run_split_node_loop)
+   *   void declare_law_fields(FieldSet &set) const;  the fields it provides
    * and registers its per-point fields with add_field().
    */
   template <typename Derived, typename Base>
@@ -342,11 +343,11 @@ namespace fracas::interfaces
         }
       frame.reported = points->reported;
       dashpot        = dashpot_impedance(s);
-      fields.clear();
-      add_field("normal_traction", &frame.normal);
-      add_field("shear_traction", &frame.shear);
-      add_field("initial_normal_traction", &frame.sigma_n0);
-      add_field("initial_shear_traction", &frame.tau0);
+      fields.fill(nullptr);
+      add_field(Field::normal_traction, &frame.normal);
+      add_field(Field::shear_traction, &frame.shear);
+      add_field(Field::initial_normal_traction, &frame.sigma_n0);
+      add_field(Field::initial_shear_traction, &frame.tau0);
       derived().initialize_points();
       // Before the first step the tractions are the initial ones (the
       // nucleation may have changed tau0).
@@ -385,7 +386,7 @@ namespace fracas::interfaces
             if (volume.cell_inside[points->copy_cell[c]])
               slot[c] = n++;
         }
-      add_field("volume_share", &frame.volume_share);
+      add_field(Field::volume_share, &frame.volume_share);
       if (n == 0)
         return;
       frame.surface_slot = std::move(slot);
@@ -424,7 +425,7 @@ namespace fracas::interfaces
       frame.previous_traction.assign(2 * n, 0.0);
       frame.dissipated.assign(n, 0.0);
       if (on)
-        add_field("dissipated", &frame.dissipated);
+        add_field(Field::dissipated, &frame.dissipated);
     }
 
     void
@@ -574,26 +575,25 @@ namespace fracas::interfaces
       t[1]                 = dn * ny - ds * nx;
     }
 
-    std::vector<std::string>
-    field_names() const override
+    /// The frame's fields and the law's own (Derived::declare_law_fields).
+    FieldSet
+    declared_fields() const override
     {
-      std::vector<std::string> names;
-      for (const auto &f : fields)
-        names.push_back(f.first);
-      return names;
+      FieldSet set;
+      for (const Field f : {Field::normal_traction,
+                            Field::shear_traction,
+                            Field::initial_normal_traction,
+                            Field::initial_shear_traction})
+        set.add(f);
+      set.add_with_accounting(Field::dissipated);
+      derived().declare_law_fields(set);
+      return set;
     }
 
     const std::vector<double> *
-    field(const std::string &name) const override
+    field(const Field f) const override
     {
-      const auto f = fields.find(name);
-      return f == fields.end() ? nullptr : f->second;
-    }
-
-    const PointFrame &
-    point_frame() const
-    {
-      return frame;
+      return fields[index(f)];
     }
 
   protected:
@@ -625,9 +625,9 @@ namespace fracas::interfaces
     }
 
     void
-    add_field(const std::string &name, const std::vector<double> *values)
+    add_field(const Field f, const std::vector<double> *values)
     {
-      fields[name] = values;
+      fields[index(f)] = values;
     }
 
     /// Sum over the points this rank reports of weight * value [J/m].
@@ -660,7 +660,7 @@ namespace fracas::interfaces
       return static_cast<const Derived &>(*this);
     }
 
-    std::map<std::string, const std::vector<double> *> fields;
+    std::array<const std::vector<double> *, n_fields> fields = {};
   };
 } // namespace fracas::interfaces
 

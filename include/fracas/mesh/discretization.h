@@ -56,26 +56,6 @@ namespace fracas::mesh
       return *tria;
     }
 
-    /**
-     * Resets the face manifold ids to flat once the offline data has read the
-     * fault and S_0 tags: deal.II's simplex mapping (used by the output)
-     * requires that all entities of a cell share the cell's manifold id.
-     */
-    void
-    clear_face_tags();
-
-    MPI_Comm
-    communicator() const
-    {
-      return mpi_communicator;
-    }
-
-    const MeshReport &
-    report() const
-    {
-      return mesh_report;
-    }
-
     /// `m' or `R_0' (Mesh/Length unit).
     const std::string &
     length_unit() const
@@ -87,12 +67,6 @@ namespace fracas::mesh
     /// metres_per_unit.
     void
     scale_lengths(double metres_per_unit);
-
-    const RectangleGeometry &
-    geometry() const
-    {
-      return rectangle;
-    }
 
     /// Faces of the serial mesh between cells of different ranks (before
     /// distribution).

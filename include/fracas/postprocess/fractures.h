@@ -1,6 +1,7 @@
 #ifndef fracas_postprocess_fractures_h
 #define fracas_postprocess_fractures_h
 
+#include <fracas/interfaces/fields.h>
 #include <fracas/postprocess/view.h>
 
 #include <vector>
@@ -19,6 +20,10 @@ namespace fracas::postprocess
     /// accounting) [J/m^2].
     double mode_one_work = 0, mode_two_work = 0;
   };
+
+  /// The fields of the breakable law that collect_fractures() reads.
+  std::vector<interfaces::FieldNeed>
+  fracture_fields();
 
   /// The breakable interfaces this rank reports (minus cell owned) whose
   /// largest point damage exceeds @p threshold; throws InputError without a

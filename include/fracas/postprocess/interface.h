@@ -6,6 +6,7 @@
 #include <fracas/base/parameters.h>
 #include <fracas/base/plugin_registry.h>
 #include <fracas/base/statistics.h>
+#include <fracas/interfaces/fields.h>
 #include <fracas/postprocess/view.h>
 
 #include <string>
@@ -21,26 +22,9 @@ namespace fracas::postprocess
    * time step (receivers) goes into after_step(), which is called only for
    * the postprocessors that say they need it.
    */
-  class Interface
+  class Interface : public Plugin
   {
   public:
-    virtual ~Interface() = default;
-
-    /// The named constants the parameters' expressions may use (set before
-    /// parse_parameters()).
-    void
-    set_constants(const Constants &c)
-    {
-      constants = c;
-    }
-
-    /// Reads the parameters; prm is inside this plugin's subsection.
-    virtual void
-    parse_parameters(dealii::ParameterHandler &prm)
-    {
-      (void)prm;
-    }
-
     /// Called once, after the run is set up (F_0 computed) and before the first
     /// step.
     virtual void
@@ -49,10 +33,11 @@ namespace fracas::postprocess
       (void)view;
     }
 
-    /// The interface laws it reads, "fault" and/or "breakable": checked when
-    /// the parameters are read (so `fracas --validate` reports a missing one).
-    virtual std::vector<std::string>
-    required_laws() const
+    /// The per-point fields it reads from the interface laws: checked when
+    /// the parameters are read (so `fracas --validate` reports a class
+    /// without a law, or a law without the field).
+    virtual std::vector<interfaces::FieldNeed>
+    required_fields() const
     {
       return {};
     }
@@ -97,9 +82,6 @@ namespace fracas::postprocess
     {
       (void)view;
     }
-
-  protected:
-    Constants constants;
   };
 
   using Registry = PluginRegistry<Interface>;

@@ -47,9 +47,10 @@ namespace fracas::postprocess
     needs_energy_accounting() const;
 
     /// Fails (InputError naming the postprocessor) when a postprocessor needs
-    /// a fault or breakable law the scene does not have.
+    /// a field of a fault or breakable law the scene does not have, or that
+    /// its law does not provide.
     void
-    check_required_laws(bool has_fault_law, bool has_breakable_law) const;
+    check_required_fields(const interfaces::InterfaceSystem &interfaces) const;
 
     /// Creates the output directory and statistics.csv, initializes each
     /// postprocessor.

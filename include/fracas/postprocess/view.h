@@ -1,16 +1,25 @@
 #ifndef fracas_postprocess_view_h
 #define fracas_postprocess_view_h
 
-#include <fracas/core/elastic_operator.h>
+#include <fracas/core/energy_volume.h>
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
-#include <fracas/core/time_integrator.h>
-#include <fracas/interfaces/interface_system.h>
 
 #include <mpi.h>
 
 #include <array>
 #include <string>
+
+namespace fracas::core
+{
+  class ElasticOperator;
+  class TimeIntegrator;
+} // namespace fracas::core
+
+namespace fracas::interfaces
+{
+  class InterfaceSystem;
+}
 
 namespace fracas::postprocess
 {
@@ -19,7 +28,9 @@ namespace fracas::postprocess
    * time, the offline data, the material, the state (through the time
    * integrator and the elastic operator), the interface laws (their fields
    * and energy terms by name), and where to write. Made once by the time
-   * loop after set-up.
+   * loop after set-up. Only data headers are included here: a
+   * postprocessor that calls the parts (integrator(), interfaces(),
+   * elastic_operator()) includes their headers itself.
    */
   class View
   {
@@ -47,20 +58,11 @@ namespace fracas::postprocess
     {}
 
     double
-    time() const
-    {
-      return ti.time();
-    }
+    time() const;
     unsigned long
-    step_number() const
-    {
-      return ti.step_number();
-    }
+    step_number() const;
     double
-    time_step() const
-    {
-      return ti.time_step();
-    }
+    time_step() const;
     MPI_Comm
     communicator() const
     {
