@@ -36,7 +36,7 @@ FLOORS = [
         "interfaces/glue_dashpot.h", "interfaces/kernel_law.h",
         "interfaces/point_law.h", "interfaces/nucleation.h",
         "interfaces/surface_work.h", "initial_stress/*",
-        "postprocess/interface.h", "postprocess/view.h",
+        "postprocess/postprocessor.h", "postprocess/view.h",
         "postprocess/fractures.h"]),
     ("the parts: operators, integrator, interface system", [
         "core/elastic_operator.h", "core/offline_data_builder.h",

@@ -154,6 +154,15 @@ namespace fracas
           << s.dashpot_damping_rate << " dashpots 1/s), "
           << std::ceil(time_parameters.end_time / s.dt - 1e-6) << " steps to "
           << time_parameters.end_time << " s\n";
+    // Each part alone: its bound and the step it would allow with the
+    // cells (2 / sqrt(cells + part), undamped).
+    pcout << "Step bound by part: cells " << s.element_bound << " 1/s^2 (dt "
+          << 2 / std::sqrt(s.element_bound) << " s)";
+    for (const auto &[name, bound] : s.part_bounds)
+      pcout << ", " << name << " " << bound << " (dt "
+            << 2 / std::sqrt(s.element_bound + bound) << " s)";
+    pcout << "; damping: cells " << s.cell_damping_rate << ", dashpots "
+          << s.dashpot_damping_rate << " 1/s\n";
 
     view =
       std::make_unique<postprocess::View>(comm,

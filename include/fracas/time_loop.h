@@ -15,7 +15,7 @@
 #include <fracas/core/offline_data.h>
 #include <fracas/core/part_parameters.h>
 #include <fracas/core/time_integrator.h>
-#include <fracas/initial_stress/interface.h>
+#include <fracas/initial_stress/model.h>
 #include <fracas/interfaces/interface_system.h>
 #include <fracas/mesh/discretization.h>
 #include <fracas/postprocess/manager.h>
@@ -102,25 +102,25 @@ namespace fracas
     std::uint64_t
     mesh_hash() const;
 
-    MPI_Comm                                   comm;
-    dealii::ConditionalOStream                 pcout;
-    std::unique_ptr<mesh::Discretization>      discretization;
-    core::OfflineData                          offline;
-    core::EnergyVolume                         energy_volume;
-    core::Material                             material;
-    std::unique_ptr<initial_stress::Interface> initial_stress_model;
-    double                                     length_scale = 1;
-    std::array<double, 3>                      sigma0       = {{0, 0, 0}};
-    interfaces::InterfaceSystem                interfaces;
-    core::BoundaryParameters                   boundary_parameters;
-    core::DampingParameters                    damping;
-    core::InitialConditions                    initial_conditions;
-    core::SourceParameters                     source;
-    core::TimeParameters                       time_parameters;
-    core::CheckpointParameters                 checkpoint;
-    std::string                                restart_file;
-    std::unique_ptr<base::StateArchive>        restart_state;
-    base::CheckpointInfo                       restart_info;
+    MPI_Comm                               comm;
+    dealii::ConditionalOStream             pcout;
+    std::unique_ptr<mesh::Discretization>  discretization;
+    core::OfflineData                      offline;
+    core::EnergyVolume                     energy_volume;
+    core::Material                         material;
+    std::unique_ptr<initial_stress::Model> initial_stress_model;
+    double                                 length_scale = 1;
+    std::array<double, 3>                  sigma0       = {{0, 0, 0}};
+    interfaces::InterfaceSystem            interfaces;
+    core::BoundaryParameters               boundary_parameters;
+    core::DampingParameters                damping;
+    core::InitialConditions                initial_conditions;
+    core::SourceParameters                 source;
+    core::TimeParameters                   time_parameters;
+    core::CheckpointParameters             checkpoint;
+    std::string                            restart_file;
+    std::unique_ptr<base::StateArchive>    restart_state;
+    base::CheckpointInfo                   restart_info;
     /// The parameters as read (ShortPRM), kept in each checkpoint.
     std::string          parameters_text;
     postprocess::Manager postprocessors;

@@ -57,6 +57,34 @@ namespace fracas::core
     }
   } // namespace
 
+  std::vector<std::pair<std::string, double>>
+  TimeIntegrator::part_bounds(const MPI_Comm comm) const
+  {
+    const std::size_t n_owned = dofs_per_cell * std::size_t(data.cells.n_owned);
+    std::vector<double> row_sums(dofs_per_cell *
+                                   std::size_t(data.cells.n_total()),
+                                 0.0);
+    const auto          largest = [&]() {
+      return max_over_ranks(n_owned == 0 ?
+                              0.0 :
+                              *std::max_element(row_sums.begin(),
+                                                row_sums.begin() + n_owned),
+                            comm);
+    };
+    std::vector<std::pair<std::string, double>> result;
+    const std::vector<std::string> parts = couplings.stiffness_parts();
+    for (std::size_t k = 0; k < parts.size(); ++k)
+      {
+        std::fill(row_sums.begin(), row_sums.end(), 0.0);
+        couplings.add_part_stiffness_row_sums(k, mass, row_sums);
+        result.emplace_back(parts[k], largest());
+      }
+    std::fill(row_sums.begin(), row_sums.end(), 0.0);
+    boundary.add_stiffness_row_sums(mass, row_sums);
+    result.emplace_back("boundary", largest());
+    return result;
+  }
+
   StableStep
   TimeIntegrator::setup_time_step(const MPI_Comm comm)
   {
@@ -93,6 +121,7 @@ namespace fracas::core
     stable.element_bound        = max_over_ranks(element_bound, comm);
     stable.coupling_bound       = max_over_ranks(coupling_bound, comm);
     stable.damping_ratio        = xi;
+    stable.part_bounds          = part_bounds(comm);
     if (time_parameters.user_time_step > 0)
       {
         if (!(time_parameters.user_time_step <= stable.stable_dt))

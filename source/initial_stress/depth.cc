@@ -1,6 +1,6 @@
 #include <deal.II/base/parameter_handler.h>
 
-#include <fracas/initial_stress/interface.h>
+#include <fracas/initial_stress/model.h>
 #include <fracas/laws/depth_stress.h>
 
 #include <iomanip>
@@ -15,7 +15,7 @@ namespace fracas::initial_stress
    * from the angle psi of sigma_1 to the fault; prints D_c, R_0, L_c and
    * C_II^p.
    */
-  class Depth : public Interface
+  class Depth : public Model
   {
   public:
     static void
@@ -115,7 +115,7 @@ namespace fracas::initial_stress
     void
     print(std::ostream &out) const override
     {
-      Interface::print(out);
+      Model::print(out);
       out << std::setprecision(4) << "Depth model: z = " << p.depth
           << " m, S = " << p.s_ratio << ": D_c = " << state.critical_slip
           << " m, R_0 = " << state.r0

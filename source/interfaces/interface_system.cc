@@ -267,6 +267,43 @@ namespace fracas::interfaces
         l->add_stiffness_row_sums(mass, row_sums);
   }
 
+  namespace
+  {
+    /// The classes that have a law, in the order of the step-bound table.
+    std::vector<core::InterfaceClass>
+    classes_with_laws(const std::array<std::unique_ptr<InterfaceLaw>,
+                                       core::n_interface_classes> &laws)
+    {
+      std::vector<core::InterfaceClass> result;
+      for (const auto c : {core::InterfaceClass::glue,
+                           core::InterfaceClass::breakable,
+                           core::InterfaceClass::fault})
+        if (laws[static_cast<unsigned>(c)])
+          result.push_back(c);
+      return result;
+    }
+  } // namespace
+
+  std::vector<std::string>
+  InterfaceSystem::stiffness_parts() const
+  {
+    std::vector<std::string> names;
+    for (const auto c : classes_with_laws(laws))
+      names.push_back(std::string(core::class_name(c)) + " (" + law_name(c) +
+                      ")");
+    return names;
+  }
+
+  void
+  InterfaceSystem::add_part_stiffness_row_sums(
+    const std::size_t          k,
+    const std::vector<double> &mass,
+    std::vector<double>       &row_sums) const
+  {
+    const auto c = classes_with_laws(laws).at(k);
+    laws[static_cast<unsigned>(c)]->add_stiffness_row_sums(mass, row_sums);
+  }
+
   void
   InterfaceSystem::add_damping_row_sums(const std::vector<double> &mass,
                                         std::vector<double> &row_sums) const

@@ -3,7 +3,7 @@
 #include <fracas/core/elastic_operator.h>
 #include <fracas/core/time_integrator.h>
 #include <fracas/interfaces/interface_system.h>
-#include <fracas/postprocess/interface.h>
+#include <fracas/postprocess/postprocessor.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +20,7 @@ namespace fracas::postprocess
    * cells since t = 0. Asks the integrator to sum those (otherwise not
    * summed).
    */
-  class Energy : public Interface
+  class Energy : public Postprocessor
   {
   public:
     static void

@@ -9,7 +9,7 @@
 #include <fracas/core/elastic_operator.h>
 #include <fracas/core/time_integrator.h>
 #include <fracas/interfaces/interface_system.h>
-#include <fracas/postprocess/interface.h>
+#include <fracas/postprocess/postprocessor.h>
 
 #include <array>
 #include <cmath>
@@ -104,7 +104,7 @@ namespace fracas::postprocess
    * work on the jump minus the dissipated part) and, for the whole domain, the
    * boundary dashpots' absorbed energy (then E_S0^0 is the outer boundary's).
    */
-  class EnergyBudget : public Interface
+  class EnergyBudget : public Postprocessor
   {
   public:
     static void

@@ -8,7 +8,7 @@
 #include <fracas/core/elastic_operator.h>
 #include <fracas/core/time_integrator.h>
 #include <fracas/interfaces/interface_system.h>
-#include <fracas/postprocess/interface.h>
+#include <fracas/postprocess/postprocessor.h>
 
 #include <cmath>
 #include <sstream>
@@ -23,7 +23,7 @@ namespace fracas::postprocess
    * relative_l2_error, and centroid_x, the x-centroid of |u|^2 over the part
    * of the region with x > 0 (the position of a right-going pulse) [m].
    */
-  class ExactSolution : public Interface
+  class ExactSolution : public Postprocessor
   {
   public:
     ExactSolution()

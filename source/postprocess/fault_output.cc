@@ -8,7 +8,7 @@
 #include <fracas/core/elastic_operator.h>
 #include <fracas/core/time_integrator.h>
 #include <fracas/interfaces/interface_system.h>
-#include <fracas/postprocess/interface.h>
+#include <fracas/postprocess/postprocessor.h>
 
 #include <algorithm>
 #include <array>
@@ -98,7 +98,7 @@ namespace fracas::postprocess
    * between the integration points); slip is u(+y) - u(-y) along +x beyond
    * the elastic-loading spring, tractions total, tension positive.
    */
-  class FaultOutput : public Interface
+  class FaultOutput : public Postprocessor
   {
   public:
     std::vector<interfaces::FieldNeed>

@@ -9,7 +9,7 @@
 #include <fracas/core/time_integrator.h>
 #include <fracas/interfaces/interface_system.h>
 #include <fracas/postprocess/fractures.h>
-#include <fracas/postprocess/interface.h>
+#include <fracas/postprocess/postprocessor.h>
 
 #include <array>
 #include <cmath>
@@ -61,7 +61,7 @@ namespace fracas::postprocess
    * on the fault (the +y side driven along +x), the -y side of the tip that
    * runs to +x and the +y side of the one that runs to -x, i.e. x y tau0 < 0.
    */
-  class FractureStatistics : public Interface
+  class FractureStatistics : public Postprocessor
   {
   public:
     std::vector<interfaces::FieldNeed>

@@ -9,7 +9,7 @@
 #include <fracas/core/time_integrator.h>
 #include <fracas/interfaces/interface_system.h>
 #include <fracas/postprocess/fractures.h>
-#include <fracas/postprocess/interface.h>
+#include <fracas/postprocess/postprocessor.h>
 #include <fracas/postprocess/vtu_writer.h>
 
 #include <algorithm>
@@ -114,7 +114,7 @@ namespace fracas::postprocess
    * vtu/fractures_NNNNN.pvtu (open it in ParaView next to solution.pvd), and
    * fractures.csv at the end; statistics columns of counts and lengths.
    */
-  class FractureOutput : public Interface
+  class FractureOutput : public Postprocessor
   {
   public:
     std::vector<interfaces::FieldNeed>

@@ -10,7 +10,7 @@
 #include <fracas/core/point_source.h>
 #include <fracas/core/time_integrator.h>
 #include <fracas/interfaces/interface_system.h>
-#include <fracas/postprocess/interface.h>
+#include <fracas/postprocess/postprocessor.h>
 
 #include <algorithm>
 #include <array>
@@ -30,7 +30,7 @@ namespace fracas::postprocess
    * Written to stations/stations.csv (long format
    * t,station,x,y,ux,uy,vx,vy), appended at every output step.
    */
-  class Stations : public Interface
+  class Stations : public Postprocessor
   {
   public:
     static void

@@ -2,6 +2,7 @@
 #define fracas_core_couplings_h
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace fracas::core
@@ -40,6 +41,17 @@ namespace fracas::core
     virtual void
     add_stiffness_row_sums(const std::vector<double> &mass,
                            std::vector<double>       &row_sums) const = 0;
+
+    /// The parts whose stiffness add_stiffness_row_sums() adds up (one per
+    /// interface law), by name, for the step bound part by part.
+    virtual std::vector<std::string>
+    stiffness_parts() const = 0;
+
+    /// add_stiffness_row_sums() of part @p k of stiffness_parts() alone.
+    virtual void
+    add_part_stiffness_row_sums(std::size_t                k,
+                                const std::vector<double> &mass,
+                                std::vector<double>       &row_sums) const = 0;
 
     /// The same for the interface dashpots' damping matrix.
     virtual void

@@ -11,6 +11,8 @@
 
 #include <mpi.h>
 
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace fracas::core
@@ -33,6 +35,9 @@ namespace fracas::core
     /// max eigenvalue bounds of M^-1 C: the cells' damping and the interface
     /// dashpots' (Gershgorin) [1/s]; xi = (cells + dashpots) / (2 omega).
     double cell_damping_rate = 0, dashpot_damping_rate = 0;
+    /// The couplings' bound part by part (each interface law, the
+    /// boundary), each alone [1/s^2]: their sum bounds coupling_bound.
+    std::vector<std::pair<std::string, double>> part_bounds;
   };
 
   /// Energies that left the mechanical system, accumulated over the steps
@@ -203,6 +208,10 @@ namespace fracas::core
     stored_interface_energy() const;
 
   private:
+    /// The couplings' Gershgorin bound part by part (StableStep::part_bounds).
+    std::vector<std::pair<std::string, double>>
+    part_bounds(MPI_Comm communicator) const;
+
     void
     add_coupling_forces(double time);
 

@@ -1,5 +1,5 @@
-#ifndef fracas_initial_stress_interface_h
-#define fracas_initial_stress_interface_h
+#ifndef fracas_initial_stress_model_h
+#define fracas_initial_stress_model_h
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -19,7 +19,7 @@ namespace fracas::initial_stress
    * solution is the change from it (initial strain zero). The laws that need
    * total tractions add sigma0 . n.
    */
-  class Interface : public Plugin
+  class Model : public Plugin
   {
   public:
     /// Called once with the medium; may derive quantities from it.
@@ -54,7 +54,7 @@ namespace fracas::initial_stress
     print(std::ostream &out) const;
   };
 
-  using Registry = PluginRegistry<Interface>;
+  using Registry = PluginRegistry<Model>;
 
   /// Declares the Initial stress section (Model and each model's
   /// subsection).
@@ -63,13 +63,13 @@ namespace fracas::initial_stress
 
   /// Reads the Initial stress section: the chosen model, parsed and
   /// initialized with the medium.
-  std::unique_ptr<Interface>
+  std::unique_ptr<Model>
   parse_parameters(dealii::ParameterHandler &prm,
                    const core::Material     &material);
 } // namespace fracas::initial_stress
 
 #define FRACAS_REGISTER_INITIAL_STRESS(Class, name, description) \
-  FRACAS_REGISTER_PLUGIN(::fracas::initial_stress::Interface,    \
+  FRACAS_REGISTER_PLUGIN(::fracas::initial_stress::Model,        \
                          Class,                                  \
                          name,                                   \
                          description)

@@ -88,6 +88,13 @@ namespace fracas::interfaces
     void
     add_damping_row_sums(const std::vector<double> &mass,
                          std::vector<double>       &row_sums) const override;
+    /// One part per class that has a law: "glue (penalty)", ...
+    std::vector<std::string>
+    stiffness_parts() const override;
+    void
+    add_part_stiffness_row_sums(std::size_t                k,
+                                const std::vector<double> &mass,
+                                std::vector<double> &row_sums) const override;
 
     /// Every law's running state and the accounting's (checkpoints).
     void

@@ -5,7 +5,7 @@
 
 #include <fracas/base/parameters.h>
 #include <fracas/base/statistics.h>
-#include <fracas/postprocess/interface.h>
+#include <fracas/postprocess/postprocessor.h>
 #include <fracas/postprocess/view.h>
 
 #include <memory>
@@ -73,12 +73,12 @@ namespace fracas::postprocess
     serialize_state(base::StateArchive &archive);
 
   private:
-    std::string                             directory       = "output";
-    double                                  output_interval = 0.1;
-    std::vector<std::unique_ptr<Interface>> postprocessors;
-    std::vector<std::string> names; ///< as listed, one per postprocessor
-    std::vector<Interface *> every_step;
-    Statistics               statistics;
+    std::string                                 directory       = "output";
+    double                                      output_interval = 0.1;
+    std::vector<std::unique_ptr<Postprocessor>> postprocessors;
+    std::vector<std::string>     names; ///< as listed, one per postprocessor
+    std::vector<Postprocessor *> every_step;
+    Statistics                   statistics;
   };
 } // namespace fracas::postprocess
 

@@ -1,5 +1,5 @@
-#ifndef fracas_postprocess_interface_h
-#define fracas_postprocess_interface_h
+#ifndef fracas_postprocess_postprocessor_h
+#define fracas_postprocess_postprocessor_h
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -22,7 +22,7 @@ namespace fracas::postprocess
    * time step (receivers) goes into after_step(), which is called only for
    * the postprocessors that say they need it.
    */
-  class Interface : public Plugin
+  class Postprocessor : public Plugin
   {
   public:
     /// Called once, after the run is set up (F_0 computed) and before the first
@@ -84,11 +84,11 @@ namespace fracas::postprocess
     }
   };
 
-  using Registry = PluginRegistry<Interface>;
+  using Registry = PluginRegistry<Postprocessor>;
 } // namespace fracas::postprocess
 
 #define FRACAS_REGISTER_POSTPROCESSOR(Class, name, description) \
-  FRACAS_REGISTER_PLUGIN(::fracas::postprocess::Interface,      \
+  FRACAS_REGISTER_PLUGIN(::fracas::postprocess::Postprocessor,  \
                          Class,                                 \
                          name,                                  \
                          description)

@@ -1,7 +1,7 @@
 #ifndef fracas_postprocess_visualization_h
 #define fracas_postprocess_visualization_h
 
-#include <fracas/postprocess/interface.h>
+#include <fracas/postprocess/postprocessor.h>
 
 #include <utility>
 #include <vector>
@@ -14,7 +14,7 @@ namespace fracas::postprocess
    * data: displacement and velocity at each cell's own three nodes; cell
    * data: stress change and rank.
    */
-  class Visualization : public Interface
+  class Visualization : public Postprocessor
   {
   public:
     static void
