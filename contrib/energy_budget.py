@@ -10,7 +10,10 @@ run (and the twin's row at the same time): the ruptured length L (of the
 fault inside V_0) in R_0, the seismic efficiency of each
 eta_r = (E_R + E_K) / (E_R + E_K + E_G^on + E_G^off), the reduction
 Delta eta_r = 1 - eta_r^damage / eta_r^elastic, E_G^off / E_G^on and
-D_c^eff; then `figure:` lines at the end. Writes DIR/energy_budget.png: the
+D_c^eff; then `figure:` lines at the end, with the twin also taken when its
+rupture first reached the damage run's final length (the paper compares
+the runs at equal rupture length; a slower damage run is shorter at the
+same time). Writes DIR/energy_budget.png: the
 paper's Figure 16b style, each term of the damage run as a fraction of the
 energy released -(Delta W + E_S0^0) against L / R_0 (stacked), and
 E_G^off / E_G^on against L / R_0; and DIR/energy_budget.csv with the table.
@@ -34,6 +37,17 @@ def efficiency(r):
 
 def at_time(rows, t):
     return min(rows, key=lambda r: abs(r["t"] - t))
+
+
+def at_length(rows, length):
+    """Each column when the rupture first reached @p length, interpolated
+    linearly between the two output rows around it (None if it never did):
+    the paper compares the runs at equal rupture length."""
+    for before, after in zip(rows, rows[1:]):
+        if before["L"] < length <= after["L"]:
+            w = (length - before["L"]) / (after["L"] - before["L"])
+            return {k: (1 - w) * before[k] + w * after[k] for k in after}
+    return None
 
 
 STACK = [("ER", "E_R radiated"), ("EK", "E_K kinetic"), ("EG_on", "E_G^on"), ("EG_off", "E_G^off"),
@@ -108,6 +122,18 @@ def main():
         print(f"figure: EG_off_over_EG_on: {last['EG_off_over_EG_on']:.4f} -")
         print(f"figure: Dc_eff: {last['Dc_eff']:.5g} m")
         print(f"figure: largest_rel_residual: {max(abs(t['rel_residual']) for t in table):.3e} -")
+        # At equal ruptured length (the runs differ in speed): each run when its
+        # rupture first reached 0.95 of the shorter final length (before
+        # either stops at the fault's end).
+        length = 0.95 * min(damage[-1]["L"], twin[-1]["L"])
+        d, c = at_length(damage, length), at_length(twin, length)
+        if d is not None and c is not None:
+            eta_d, eta_c = efficiency(d), efficiency(c)
+            print(f"figure: equal_length: {length / args.r0:.2f} R_0 (damage run at t = {d['t']:.4g} s, "
+                  f"twin at {c['t']:.4g} s)")
+            print(f"figure: eta_r_at_equal_length: {eta_d:.4f} / {eta_c:.4f} - (damage / no damage)")
+            print(f"figure: delta_eta_r_at_equal_length: {1 - eta_d / eta_c:.4f} -")
+            print(f"figure: EG_off_over_EG_on_at_equal_length: {d['EG_off'] / d['EG_on']:.4f} -")
     plot(table, damage, args.r0, os.path.join(args.out, "energy_budget.png"))
 
 

@@ -42,12 +42,14 @@ namespace fracas::interfaces
   {
     prm.enter_subsection("Interfaces");
     prm.declare_entry(
-      "Coupling",
+      "Glue law",
       "penalty",
       Patterns::Selection(GlueLawRegistry::names()),
       "The law of the glue: the intact interfaces that never break (every "
       "interior edge that is neither the fault with a fault law nor breakable):" +
         GlueLawRegistry::documentation());
+    // The key's name before the laws of the three classes were named alike.
+    prm.declare_alias("Glue law", "Coupling", true);
     prm.declare_entry(
       "Points per edge",
       "2",
@@ -105,7 +107,7 @@ namespace fracas::interfaces
   {
     constants = c;
     prm.enter_subsection("Interfaces");
-    glue_name         = prm.get("Coupling");
+    glue_name         = prm.get("Glue law");
     points_per_edge   = prm.get_integer("Points per edge");
     placement         = prm.get("Point placement") == "nodes" ?
                           core::PointPlacement::nodes :
@@ -118,7 +120,7 @@ namespace fracas::interfaces
       return static_cast<unsigned>(c);
     };
     laws[k(core::InterfaceClass::glue)] = create_law<GlueLawRegistry>(
-      prm, glue_name, "Interfaces/Coupling", constants);
+      prm, glue_name, "Interfaces/Glue law", constants);
     laws[k(core::InterfaceClass::fault)].reset();
     laws[k(core::InterfaceClass::breakable)].reset();
     if (fault_name != "none")

@@ -49,7 +49,7 @@ fracas_must_fail(mpi/column-bound-fails-on-nan-row mpi/run-1-rank "max_speed: .*
 # 1 and 2 ranks give the same receiver time series to 1e-10.
 foreach(coupling penalty "interior penalty")
   string(REPLACE " " "-" tag ${coupling})
-  set(args ${SMALL} --set "Interfaces/Coupling=${coupling}" --set "Boundary conditions/Right=absorbing"
+  set(args ${SMALL} --set "Interfaces/Glue law=${coupling}" --set "Boundary conditions/Right=absorbing"
     --set "Postprocessors/List of postprocessors=stations"
     --set "Postprocessors/stations/Points=300, 200$<SEMICOLON> -1500, -700$<SEMICOLON> 2500, 1500$<SEMICOLON> 0, 0")
   fracas_run(mpi/stations-1-rank-${tag} output-stations-1-${tag} ${FRACAS} ${args}

@@ -72,3 +72,6 @@ bad_input(fault-one-point "Points per edge = 1 with Interfaces/Fault law = slip 
 bad_input(fault-bad-friction "Static friction = <.*> does not parse: .*Missing parenthesis"
   --validate ${SCENES}/tpv3-2d-ci.prm
   --set "Interfaces/slip weakening/Static friction=if(abs(x) < 1, 0.6")
+# A scene with the glue law's old key (`Coupling', a deprecated alias of
+# `Glue law') still validates.
+fracas_test(parameters/deprecated-coupling-key ${FRACAS} --validate ${PRM_DIR}/deprecated_coupling_key.prm)

@@ -1,6 +1,6 @@
-# Runs fracas on PRM with Interfaces/Coupling = COUPLING and the EXTRA
+# Runs fracas on PRM with Interfaces/Glue law = COUPLING and the EXTRA
 # arguments into OUT, then check.py CHECK_ARGS on OUT.
-execute_process(COMMAND ${FRACAS} ${PRM} --set "Interfaces/Coupling=${COUPLING}" ${EXTRA} --output ${OUT}
+execute_process(COMMAND ${FRACAS} ${PRM} --set "Interfaces/Glue law=${COUPLING}" ${EXTRA} --output ${OUT}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}")
 if(NOT rc EQUAL 0)

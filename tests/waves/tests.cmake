@@ -15,9 +15,9 @@ function(plane_wave_test name prm speed min_order pair expected)
     -- ${FRACAS} ${WAVES}/${prm} ${ARGN})
 endfunction()
 plane_wave_test(plane-p-interior-penalty plane-p.prm 6000 1.8 last "0.0289335,0.00763037,0.00196987"
-  --set "Interfaces/Coupling=interior penalty")
+  --set "Interfaces/Glue law=interior penalty")
 plane_wave_test(plane-s-interior-penalty plane-s.prm 3464 1.8 last "0.0233423,0.00535769,0.00150239"
-  --set "Interfaces/Coupling=interior penalty")
+  --set "Interfaces/Glue law=interior penalty")
 plane_wave_test(plane-p-penalty-1000 plane-p.prm 6000 1.0 first "0.02566,0.0108962,0.00661427"
   --set "Interfaces/penalty/Penalty factor=1000")
 plane_wave_test(plane-s-penalty-1000 plane-s.prm 3464 1.0 first "0.0205902,0.00515135,0.00379896"
