@@ -59,11 +59,12 @@ fracas_check(damage/low-resolution-S0.7-twin-supershear damage/low-resolution-S0
   output-low-resolution-S0.7-twin --r0 1193.8 --cs 3333.33 --before 10)
 # The same on the case study's own scene and numerics
 # (prm/case-study/z2km-S0.7-no-damage.prm: h = 0.1 R_0, the 4 R_0 band's
-# mesh, the interface dashpot beta = 3, no bulk damping), to 12 R_0 / c_s
-# (about 4 minutes on 2 ranks; label long). Measured on the full scene:
-# 5.1 / 4.9 R_0 (benchmarks/case-study-scenes); SEM2DPACK 5.5 R_0.
+# mesh, the interface dashpot beta = 3, no bulk damping), to 16 R_0 / c_s
+# (the front reaches 5 R_0 at 12 R_0 / c_s; about 3 minutes on 2 ranks;
+# label long). Measured on the full scene: 5.1 / 4.9 R_0
+# (benchmarks/case-study-scenes); SEM2DPACK 5.5 R_0.
 fracas_run(damage/case-study-S0.7-twin-run output-case-study-S0.7-twin ${MPI2} ${FRACAS}
-  ${PROJECT_SOURCE_DIR}/prm/case-study/z2km-S0.7-no-damage.prm --set "Time/End time=12*R0/cs"
+  ${PROJECT_SOURCE_DIR}/prm/case-study/z2km-S0.7-no-damage.prm --set "Time/End time=16*R0/cs"
   --set "Postprocessors/List of postprocessors=fault" --output output-case-study-S0.7-twin)
 set_tests_properties(damage/case-study-S0.7-twin-run PROPERTIES PROCESSORS 2)
 fracas_check(damage/case-study-S0.7-twin-supershear damage/case-study-S0.7-twin-run
