@@ -3,8 +3,6 @@
 
 #include <deal.II/base/parameter_handler.h>
 
-#include <fracas/base/input_error.h>
-#include <fracas/base/parameters.h>
 #include <fracas/interfaces/point_law.h>
 #include <fracas/laws/capped_spring.h>
 
@@ -62,11 +60,7 @@ namespace fracas::interfaces
     void
     initialize_points()
     {
-      const double youngs = setup.material.youngs_modulus();
-      stiffness.resize(setup.batch.size());
-      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
-        stiffness[i - setup.batch.begin] =
-          loading_factor * youngs / setup.data->interfaces.size[i];
+      stiffness = spring_stiffness(setup, loading_factor);
     }
 
     void

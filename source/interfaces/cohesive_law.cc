@@ -173,11 +173,7 @@ namespace fracas::interfaces
         v->assign(n, 0.0);
       activation.assign(n, std::numeric_limits<double>::quiet_NaN());
       dashpot_jump.assign(dashpot[0] > 0 || dashpot[1] > 0 ? 2 * n : 0, 0.0);
-      stiffness.resize(setup.batch.size());
-      const double youngs = setup.material.youngs_modulus();
-      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
-        stiffness[i - setup.batch.begin] =
-          loading_factor * youngs / setup.data->interfaces.size[i];
+      stiffness = spring_stiffness(setup, loading_factor);
       evaluate_parameters();
       delayed = std::any_of(per_point.begin(),
                             per_point.end(),

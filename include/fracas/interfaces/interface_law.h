@@ -54,6 +54,18 @@ namespace fracas::interfaces
     double dashpot_fraction = 0;
   };
 
+  /// k = factor * E / h of every interface of the batch [Pa/m] (the penalty
+  /// springs and the point laws' elastic loading).
+  inline std::vector<double>
+  spring_stiffness(const Setup &s, const double factor)
+  {
+    const double        youngs = s.material.youngs_modulus();
+    std::vector<double> k(s.batch.size());
+    for (std::uint32_t i = s.batch.begin; i < s.batch.end; ++i)
+      k[i - s.batch.begin] = factor * youngs / s.data->interfaces.size[i];
+    return k;
+  }
+
   /// The interface dashpot's impedances (normal, shear) [Pa s/m]: the
   /// fraction of half the upwind impedances rho c_p, rho c_s.
   inline std::array<double, 2>

@@ -16,11 +16,9 @@ namespace fracas::interfaces
   inline std::vector<double>
   spring_constants(const Setup &setup, const double factor)
   {
-    const double        youngs = setup.material.youngs_modulus();
-    std::vector<double> k_length;
+    std::vector<double> k_length = spring_stiffness(setup, factor);
     for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
-      k_length.push_back(factor * youngs / setup.data->interfaces.size[i] *
-                         setup.data->interfaces.length[i]);
+      k_length[i - setup.batch.begin] *= setup.data->interfaces.length[i];
     return k_length;
   }
 
