@@ -107,7 +107,7 @@ namespace fracas
                                  [this](bool on_fault, double x, double y) {
                                    return interfaces.classify(on_fault, x, y);
                                  });
-      sigma0 = initial_stress_model->stress();
+      sigma0 = initial_stress_model->field();
       interfaces.initialize(offline, material, sigma0);
       energy_volume = core::locate_energy_volume(offline, comm);
       interfaces.set_energy_volume(energy_volume);

@@ -110,7 +110,7 @@ namespace fracas
     core::Material                         material;
     std::unique_ptr<initial_stress::Model> initial_stress_model;
     double                                 length_scale = 1;
-    std::array<double, 3>                  sigma0       = {{0, 0, 0}};
+    core::InitialStressField               sigma0;
     interfaces::InterfaceSystem            interfaces;
     core::BoundaryParameters               boundary_parameters;
     core::DampingParameters                damping;

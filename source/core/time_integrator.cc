@@ -360,6 +360,13 @@ namespace fracas::core
         half_step * inverse_mass[c] * f[dofs_per_cell * std::size_t(c) + k];
   }
 
+  void
+  TimeIntegrator::cell_acceleration(const std::uint32_t c, double out[6]) const
+  {
+    for (unsigned int k = 0; k < dofs_per_cell; ++k)
+      out[k] = inverse_mass[c] * f[dofs_per_cell * std::size_t(c) + k];
+  }
+
   const std::vector<double> &
   TimeIntegrator::velocity() const
   {

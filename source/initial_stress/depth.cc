@@ -87,8 +87,14 @@ namespace fracas::initial_stress
       state           = laws::depth_state(p);
     }
 
+    bool
+    uniform() const override
+    {
+      return true;
+    }
+
     std::array<double, 3>
-    stress() const override
+    stress(double, double) const override
     {
       return {{state.sigma_xx, state.sigma_yy, state.sigma_xy}};
     }

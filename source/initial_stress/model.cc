@@ -36,13 +36,24 @@ namespace fracas::initial_stress
     return result;
   }
 
+  core::InitialStressField
+  Model::field() const
+  {
+    if (uniform())
+      return core::InitialStressField(stress(0, 0));
+    return core::InitialStressField(
+      [this](const double x, const double y) { return stress(x, y); },
+      stress(0, 0));
+  }
+
   void
   Model::print(std::ostream &out) const
   {
-    const auto   s      = stress();
+    const auto   s      = stress(0, 0);
     const double center = 0.5 * (s[0] + s[1]);
     const double radius = std::hypot(0.5 * (s[0] - s[1]), s[2]);
-    out << std::setprecision(6) << "Initial stress: sigma_xx0 = " << s[0] / 1e6
+    out << std::setprecision(6) << "Initial stress"
+        << (uniform() ? "" : " at (0, 0) m") << ": sigma_xx0 = " << s[0] / 1e6
         << " MPa, sigma_yy0 = " << s[1] / 1e6
         << " MPa, sigma_xy0 = " << s[2] / 1e6
         << " MPa; principal sigma_1 = " << (center - radius) / 1e6

@@ -36,8 +36,14 @@ namespace fracas::initial_stress
                 prm.get_double("sigma_xy")}};
     }
 
+    bool
+    uniform() const override
+    {
+      return true;
+    }
+
     std::array<double, 3>
-    stress() const override
+    stress(double, double) const override
     {
       return sigma;
     }

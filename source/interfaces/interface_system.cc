@@ -164,9 +164,9 @@ namespace fracas::interfaces
   }
 
   void
-  InterfaceSystem::initialize(core::OfflineData          &offline,
-                              const core::Material       &material,
-                              const std::array<double, 3> initial_stress)
+  InterfaceSystem::initialize(core::OfflineData              &offline,
+                              const core::Material           &material,
+                              const core::InitialStressField &initial_stress)
   {
     data = &offline;
     for (unsigned int k = 0; k < core::n_interface_classes; ++k)
@@ -182,7 +182,7 @@ namespace fracas::interfaces
                                  c == core::InterfaceClass::glue ?
                                    core::PointPlacement::gauss :
                                    placement);
-          setup.initial_stress = initial_stress;
+          setup.initial_stress = &initial_stress;
           setup.dashpot_fraction =
             c == core::InterfaceClass::fault ? 0.0 : dashpot_fraction;
           setup.batch = {offline.interfaces.begin[k],
@@ -501,21 +501,29 @@ namespace fracas::interfaces
   }
 
   double
-  SurfaceWork::initial_traction_work(const double                *u,
-                                     const std::array<double, 3> &sigma0) const
+  SurfaceWork::initial_traction_work(
+    const double                   *u,
+    const core::InitialStressField &sigma0) const
   {
-    double sum = 0;
+    const double *coordinates = data->cells.coordinates.data();
+    double        sum         = 0;
     for (const Entry &e : entries)
       {
         const double nx = e.sign * data->interfaces.normal[2 * e.interface],
                      ny = e.sign * data->interfaces.normal[2 * e.interface + 1];
-        const double tx = sigma0[0] * nx + sigma0[2] * ny,
-                     ty = sigma0[2] * nx + sigma0[1] * ny;
+        auto t = core::InitialStressField::traction(sigma0.reference(), nx, ny);
         for (unsigned int q = 0; q < e.n_points; ++q)
           {
             double x[2];
+            if (!sigma0.uniform())
+              {
+                inside_point(e, q, coordinates, x);
+                t = core::InitialStressField::traction(sigma0.at(x[0], x[1]),
+                                                       nx,
+                                                       ny);
+              }
             inside_point(e, q, u, x);
-            sum += e.weight[q] * (tx * x[0] + ty * x[1]);
+            sum += e.weight[q] * (t[0] * x[0] + t[1] * x[1]);
           }
       }
     return sum;

@@ -62,6 +62,37 @@ namespace fracas::postprocess
 
     using Terms = std::array<double, n_terms>;
 
+    /**
+     * The nodal forces of sigma0 . n on a straight edge from a to b (unit
+     * normal n, length L), int sigma0(x) . n N ds by 2-point Gauss, N the
+     * edge's linear shape functions: a_x, a_y, b_x, b_y [N/m]. Their work on
+     * a linear displacement is that of the interface laws' sigma0 . n at
+     * their Gauss points.
+     */
+    std::array<double, 4>
+    edge_initial_forces(const core::InitialStressField &sigma0,
+                        const double                   *a,
+                        const double                   *b,
+                        const double                    nx,
+                        const double                    ny,
+                        const double                    length)
+    {
+      std::array<double, 4> f{};
+      for (const double s : core::edge_gauss_positions)
+        {
+          const auto t = core::InitialStressField::traction(
+            sigma0.at((1 - s) * a[0] + s * b[0], (1 - s) * a[1] + s * b[1]),
+            nx,
+            ny);
+          for (unsigned int d = 0; d < 2; ++d)
+            {
+              f[d] += 0.5 * length * (1 - s) * t[d];
+              f[2 + d] += 0.5 * length * s * t[d];
+            }
+        }
+      return f;
+    }
+
     /// The fields read from each point law (with accounting, declared:
     /// checked at --validate), if the class has a law.
     std::vector<interfaces::FieldNeed>
@@ -90,7 +121,10 @@ namespace fracas::postprocess
    *   E_R + E_K + E_G^on + E_G^off + E_H + [viscous + springs + dashpots +
    *   absorbed]
    *     = -(Delta W + E_S0^0) + [source work].
-   * Delta W = sum over V_0's cells of A (sigma0 : eps + 1/2 eps : C : eps);
+   * Delta W = sum over V_0's cells of A (sigma0 : eps + 1/2 eps : C : eps)
+   * (for a sigma0 that varies, int_cell sigma0 : eps is replaced by the work
+   * of sigma0 . n on the cell's edges, which adds that of the body force
+   * -div sigma0 holding sigma0: doc/model.md 2.6);
    * E_K the kinetic energy (change since t = 0); E_R = -int int_S0 (T - T0)
    * . v from the interface tractions on the S_0 edges (the inside cell's
    * velocity, summed every step with the leapfrog identity), E_S0^0 = -int
@@ -150,6 +184,8 @@ namespace fracas::postprocess
     void
     initialize(const View &view) override
     {
+      if (!view.initial_stress().uniform())
+        precompute_initial_forces(view);
       initial   = measure(view);
       file_name = view.output_directory() + "/energy.csv";
       writer    = Utilities::MPI::this_mpi_process(view.communicator()) == 0;
@@ -194,7 +230,7 @@ namespace fracas::postprocess
                                 radiated / (radiated + t[EG_on] + t[EG_off]) :
                                 std::numeric_limits<double>::quiet_NaN();
       const double strength_drop =
-        friction_drop * std::max(0.0, -view.initial_stress()[1]);
+        friction_drop * std::max(0.0, -view.initial_stress().reference()[1]);
       const double dc_eff =
         critical_slip > 0 && strength_drop > 0 && t[rupture_length] > 0 ?
           critical_slip + 2 * t[EG_off] / t[rupture_length] / strength_drop :
@@ -272,14 +308,14 @@ namespace fracas::postprocess
     }
 
     /// Delta W, E_K, the damping's dissipation and the source's work.
-    static void
-    add_cell_terms(const View &view, Terms &t)
+    void
+    add_cell_terms(const View &view, Terms &t) const
     {
       const auto &cells  = view.offline_data().cells;
       const auto &inside = view.energy_volume().cell_inside;
       const auto &ti     = view.integrator();
       const auto &u      = ti.displacement();
-      const auto &s0     = view.initial_stress();
+      const auto &s0     = view.initial_stress().reference();
       const auto &visc   = ti.viscous_dissipation_per_cell();
       for (std::uint32_t c = 0; c < cells.n_owned; ++c)
         if (inside[c])
@@ -289,9 +325,14 @@ namespace fracas::postprocess
             double        e[3], s[3];
             core::triangle_strain(gx, gx + 3, uc, e);
             view.elastic_operator().cell_stress(uc, c, s);
-            t[dW] +=
-              cells.area[c] * (s0[0] * e[0] + s0[1] * e[1] + s0[2] * e[2] +
-                               0.5 * (s[0] * e[0] + s[1] * e[1] + s[2] * e[2]));
+            if (cell_forces.empty())
+              t[dW] += cells.area[c] *
+                       (s0[0] * e[0] + s0[1] * e[1] + s0[2] * e[2] +
+                        0.5 * (s[0] * e[0] + s[1] * e[1] + s[2] * e[2]));
+            else
+              t[dW] +=
+                work_of(&cell_forces[6 * std::size_t(c)], uc, 6) +
+                0.5 * cells.area[c] * (s[0] * e[0] + s[1] * e[1] + s[2] * e[2]);
             if (!visc.empty())
               t[E_viscous] += visc[c];
           }
@@ -303,12 +344,12 @@ namespace fracas::postprocess
 
     /// The work through S_0 (E_R, E_S0^0), or for the whole domain the outer
     /// boundary's: sigma0 . n there, the dashpots, the penalty springs.
-    static void
-    add_boundary_terms(const View &view, Terms &t)
+    void
+    add_boundary_terms(const View &view, Terms &t) const
     {
       const auto &ti = view.integrator();
       const auto &u  = ti.displacement();
-      const auto &s0 = view.initial_stress();
+      const auto &s0 = view.initial_stress().reference();
       if (!view.energy_volume().whole_domain)
         {
           const auto &surface = view.interfaces().surface_work();
@@ -317,20 +358,31 @@ namespace fracas::postprocess
                {core::InterfaceClass::fault, core::InterfaceClass::breakable})
             if (const auto *law = view.interfaces().law(c))
               t[ER] -= law->surface_work();
-          t[ES0] = -surface.initial_traction_work(u.data(), s0);
+          t[ES0] =
+            -surface.initial_traction_work(u.data(), view.initial_stress());
           return;
         }
       const auto &b = view.offline_data().boundary;
       for (std::size_t k = 0; k < b.n(); ++k)
         {
-          const double nx = b.normal[2 * k], ny = b.normal[2 * k + 1];
-          const double tx       = s0[0] * nx + s0[2] * ny,
-                       ty       = s0[2] * nx + s0[1] * ny;
+          const auto [tx, ty] =
+            core::InitialStressField::traction(s0,
+                                               b.normal[2 * k],
+                                               b.normal[2 * k + 1]);
           const double      *uc = &u[6 * std::size_t(b.cell[k])];
           const unsigned int a = b.nodes[2 * k], e = b.nodes[2 * k + 1];
-          t[ES0] -= 0.5 * b.length[k] *
-                    (tx * (uc[2 * a] + uc[2 * e]) +
-                     ty * (uc[2 * a + 1] + uc[2 * e + 1]));
+          if (boundary_forces.empty())
+            t[ES0] -= 0.5 * b.length[k] *
+                      (tx * (uc[2 * a] + uc[2 * e]) +
+                       ty * (uc[2 * a + 1] + uc[2 * e + 1]));
+          else
+            {
+              const double ends[4] = {uc[2 * a],
+                                      uc[2 * a + 1],
+                                      uc[2 * e],
+                                      uc[2 * e + 1]};
+              t[ES0] -= work_of(&boundary_forces[4 * k], ends, 4);
+            }
         }
       t[E_absorbed] = ti.energy_account().absorbed;
       t[E_springs] += ti.boundary_conditions().penalty_energy(u.data());
@@ -338,13 +390,13 @@ namespace fracas::postprocess
 
     /// The glue springs inside V_0: the law's stored energy and sigma0 . n
     /// [u] (the initial traction's share of the spring work).
-    static void
-    add_glue_springs(const View &view, Terms &t)
+    void
+    add_glue_springs(const View &view, Terms &t) const
     {
       const auto &in     = view.offline_data().interfaces;
       const auto &inside = view.energy_volume().cell_inside;
       const auto &u      = view.integrator().displacement();
-      const auto &s0     = view.initial_stress();
+      const auto &s0     = view.initial_stress().reference();
       const auto *law    = view.interfaces().law(core::InterfaceClass::glue);
       const auto  k      = static_cast<unsigned>(core::InterfaceClass::glue);
       for (std::uint32_t i = in.begin[k]; i < in.begin[k + 1]; ++i)
@@ -354,24 +406,39 @@ namespace fracas::postprocess
             const double       *um    = &u[6 * std::size_t(in.cell_minus[i])];
             const double       *up    = &u[6 * std::size_t(in.cell_plus[i])];
             const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
-            const double nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
-            const double tx = s0[0] * nx + s0[2] * ny,
-                         ty = s0[2] * nx + s0[1] * ny;
+            const auto [tx, ty] =
+              core::InitialStressField::traction(s0,
+                                                 in.normal[2 * i],
+                                                 in.normal[2 * i + 1]);
             double mean_jump[2];
             for (unsigned int d = 0; d < 2; ++d)
               mean_jump[d] =
                 0.5 * (up[2 * nodes[2] + d] - um[2 * nodes[0] + d] +
                        up[2 * nodes[3] + d] - um[2 * nodes[1] + d]);
-            t[E_springs] +=
-              law->interface_stored_energy(i, u.data()) +
+            double initial_work =
               in.length[i] * (tx * mean_jump[0] + ty * mean_jump[1]);
+            if (!glue_forces.empty())
+              {
+                double jump[4];
+                for (unsigned int d = 0; d < 2; ++d)
+                  {
+                    jump[d]     = up[2 * nodes[2] + d] - um[2 * nodes[0] + d];
+                    jump[2 + d] = up[2 * nodes[3] + d] - um[2 * nodes[1] + d];
+                  }
+                initial_work =
+                  work_of(&glue_forces[4 * std::size_t(i - in.begin[k])],
+                          jump,
+                          4);
+              }
+            t[E_springs] +=
+              law->interface_stored_energy(i, u.data()) + initial_work;
             t[E_dashpot] += law->dashpot_dissipation(i);
           }
     }
 
     /// The fault and breakable laws' per-point works inside V_0.
-    static void
-    add_point_terms(const View &view, Terms &t)
+    void
+    add_point_terms(const View &view, Terms &t) const
     {
       for (const auto c :
            {core::InterfaceClass::fault, core::InterfaceClass::breakable})
@@ -422,27 +489,127 @@ namespace fracas::postprocess
                 t[rupture_length] += w;
               if (fault)
                 t[E_nucleation] +=
-                  w * (tau0[p] - uniform_shear(view, points, p)) * (*slip)[p];
+                  w *
+                  (tau0[p] - (fault_tau0.empty() ?
+                                initial_shear(view, points, p) :
+                                fault_tau0[p])) *
+                  (*slip)[p];
             }
         }
     }
 
     /// sigma0 . n along t = (n_y, -n_x) at point p: the shear traction of
-    /// the uniform initial stress (the law's may differ by the nucleation).
+    /// the initial stress there (the law's may differ by the nucleation).
     static double
-    uniform_shear(const View                &view,
+    initial_shear(const View                &view,
                   const core::PointGeometry &points,
                   const std::size_t          p)
     {
-      const auto  &s  = view.initial_stress();
+      const auto   s  = view.initial_stress().at(points.x[p], points.y[p]);
       const double nx = points.nx[p], ny = points.ny[p];
-      return (s[0] * nx + s[2] * ny) * ny - (s[2] * nx + s[1] * ny) * nx;
+      const auto   t = core::InitialStressField::traction(s, nx, ny);
+      return t[0] * ny - t[1] * nx;
     }
 
-    double      critical_slip = 0, friction_drop = 0;
-    Terms       initial{};
-    std::string file_name; ///< energy.csv
-    bool        writer = false;
+    static double
+    work_of(const double *force, const double *u, const unsigned int n)
+    {
+      double sum = 0;
+      for (unsigned int k = 0; k < n; ++k)
+        sum += force[k] * u[k];
+      return sum;
+    }
+
+    /**
+     * For a sigma0 that varies: the nodal forces of sigma0 . n on the edges
+     * of every owned cell (outward normals), of the outer boundary and of the
+     * glue edges (on the minus side's nodes, against the jump), each by
+     * edge_initial_forces, so that their sum over the cells is the sum of
+     * the boundary's and the interfaces' (doc/model.md 2.6).
+     */
+    void
+    precompute_initial_forces(const View &view)
+    {
+      const auto &sigma0 = view.initial_stress();
+      const auto &data   = view.offline_data();
+      const auto &X      = data.cells.coordinates;
+      cell_forces.assign(6 * std::size_t(data.cells.n_owned), 0.0);
+      for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
+        for (unsigned int i = 0; i < 3; ++i)
+          {
+            const unsigned int j = (i + 1) % 3, m = (i + 2) % 3;
+            const double      *a      = &X[6 * std::size_t(c) + 2 * i];
+            const double      *b      = &X[6 * std::size_t(c) + 2 * j];
+            const double      *o      = &X[6 * std::size_t(c) + 2 * m];
+            const double       length = std::hypot(b[0] - a[0], b[1] - a[1]);
+            double nx = (b[1] - a[1]) / length, ny = -(b[0] - a[0]) / length;
+            if (nx * (o[0] - a[0]) + ny * (o[1] - a[1]) > 0)
+              {
+                nx = -nx;
+                ny = -ny;
+              }
+            const auto f = edge_initial_forces(sigma0, a, b, nx, ny, length);
+            for (unsigned int d = 0; d < 2; ++d)
+              {
+                cell_forces[6 * std::size_t(c) + 2 * i + d] += f[d];
+                cell_forces[6 * std::size_t(c) + 2 * j + d] += f[2 + d];
+              }
+          }
+      const auto &fault_points =
+        data.points[static_cast<unsigned>(core::InterfaceClass::fault)];
+      const auto fault_sigma0 =
+        core::initial_stress_at_points(data,
+                                       core::InterfaceClass::fault,
+                                       sigma0);
+      fault_tau0.resize(fault_points.n());
+      for (std::size_t p = 0; p < fault_points.n(); ++p)
+        {
+          const double nx = fault_points.nx[p], ny = fault_points.ny[p];
+          const auto   t =
+            core::InitialStressField::traction(fault_sigma0[p], nx, ny);
+          fault_tau0[p] = t[0] * ny - t[1] * nx;
+        }
+      const auto &bd = data.boundary;
+      boundary_forces.resize(4 * bd.n());
+      for (std::size_t k = 0; k < bd.n(); ++k)
+        {
+          const double *x = &X[6 * std::size_t(bd.cell[k])];
+          const auto    f = edge_initial_forces(sigma0,
+                                             x + 2 * bd.nodes[2 * k],
+                                             x + 2 * bd.nodes[2 * k + 1],
+                                             bd.normal[2 * k],
+                                             bd.normal[2 * k + 1],
+                                             bd.length[k]);
+          std::copy(f.begin(), f.end(), boundary_forces.begin() + 4 * k);
+        }
+      const auto    &in = data.interfaces;
+      const unsigned g  = static_cast<unsigned>(core::InterfaceClass::glue);
+      glue_forces.resize(4 * std::size_t(in.begin[g + 1] - in.begin[g]));
+      for (std::uint32_t i = in.begin[g]; i < in.begin[g + 1]; ++i)
+        {
+          const double       *x = &X[6 * std::size_t(in.cell_minus[i])];
+          const std::uint8_t *n = &in.nodes[4 * std::size_t(i)];
+          const auto          f = edge_initial_forces(sigma0,
+                                             x + 2 * n[0],
+                                             x + 2 * n[1],
+                                             in.normal[2 * i],
+                                             in.normal[2 * i + 1],
+                                             in.length[i]);
+          std::copy(f.begin(),
+                    f.end(),
+                    glue_forces.begin() + 4 * std::size_t(i - in.begin[g]));
+        }
+    }
+
+    /// sigma0's nodal forces where it varies (empty if uniform) [N/m].
+    std::vector<double> cell_forces, boundary_forces, glue_forces;
+    /// sigma0's shear traction at the fault's points as the law applies it,
+    /// before the nucleation, where sigma0 varies [Pa].
+    std::vector<double> fault_tau0;
+    double              critical_slip = 0, friction_drop = 0;
+    Terms               initial{};
+    std::string         file_name; ///< energy.csv
+    bool                writer = false;
   };
 
   FRACAS_REGISTER_POSTPROCESSOR(

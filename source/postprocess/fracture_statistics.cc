@@ -112,7 +112,7 @@ namespace fracas::postprocess
     initialize(const View &view) override
     {
       (void)collect_fractures(view, threshold); // checks the breakable law
-      const auto &sigma = view.initial_stress();
+      const auto &sigma = view.initial_stress().reference();
       tau0_sign         = sigma[2] >= 0 ? 1.0 : -1.0;
       // The potential failure planes: every breakable interface.
       const auto        &data = view.offline_data();

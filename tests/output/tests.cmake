@@ -35,3 +35,25 @@ endforeach()
 # (block-buffered, as a log file under nohup is) while the run still goes.
 fracas_test(output/progress-lines-flushed ${CHECK} live-progress --timeout 60 --
   ${FRACAS} ${SMALL} --set "Time/End time=1000" --set "Output/Interval=0.5" --output output-progress)
+# Stations along a line (Postprocessors/stations/Lines), with the
+# acceleration F / m: 9 stations at y = -500 m in the closed pulse box; the
+# recorded acceleration equals the central difference of the recorded
+# velocity within 2 % of its largest value (measured 0.8 %; the leapfrog's
+# O(dt^2)), and 5 % more acceleration fails. At a sampling interval of
+# 0.01 s, 51 records to 0.5 s, each the first step at or after a multiple.
+set(PULSE_BOX ${CMAKE_CURRENT_LIST_DIR}/../energy/pulse-box.prm)
+set(STATION_LINE --set "Postprocessors/List of postprocessors=stations"
+  --set "Postprocessors/stations/Lines=-1000, -500, 1000, -500, 250" --set "Time/End time=0.5")
+fracas_run(output/station-line-run output-station-line ${FRACAS} ${PULSE_BOX} ${STATION_LINE}
+  --set "Postprocessors/stations/Record acceleration=true" --output output-station-line)
+fracas_check(output/station-line-acceleration output/station-line-run ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_LIST_DIR}/stations_check.py output-station-line --line=-1000,-500,1000,-500,250 --acceleration)
+fracas_must_fail(output/station-acceleration-5-percent-high-fails output/station-line-run "central difference"
+  ${PERTURB} output-station-line perturbed-station-line scale-column stations/stations.csv:ax 1.05 --next
+  ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/stations_check.py perturbed-station-line
+  --line=-1000,-500,1000,-500,250 --acceleration)
+fracas_run(output/station-line-interval-run output-station-interval ${FRACAS} ${PULSE_BOX} ${STATION_LINE}
+  --set "Postprocessors/stations/Sampling interval=0.01" --output output-station-interval)
+fracas_check(output/station-line-sampling-interval output/station-line-interval-run ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_LIST_DIR}/stations_check.py output-station-interval --line=-1000,-500,1000,-500,250
+  --interval 0.01 --end-time 0.5)

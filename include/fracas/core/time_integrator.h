@@ -162,6 +162,10 @@ namespace fracas::core
     void
     cell_velocity(std::uint32_t cell, double out[6]) const;
 
+    /// a_n = F_n / m of one owned cell (6 values) [m/s^2].
+    void
+    cell_acceleration(std::uint32_t cell, double out[6]) const;
+
     /// The energies that left or entered up to the current step.
     EnergyAccount
     energy_account() const;

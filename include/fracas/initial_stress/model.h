@@ -4,6 +4,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <fracas/base/plugin_registry.h>
+#include <fracas/core/initial_stress_field.h>
 #include <fracas/core/material.h>
 
 #include <array>
@@ -15,9 +16,9 @@
 namespace fracas::initial_stress
 {
   /**
-   * The initial stress sigma0: uniform and self-equilibrated, so the
+   * The initial stress sigma0, uniform or a function of the position: the
    * solution is the change from it (initial strain zero). The laws that need
-   * total tractions add sigma0 . n.
+   * total tractions add sigma0 . n at their points (core::InitialStressField).
    */
   class Model : public Plugin
   {
@@ -29,9 +30,20 @@ namespace fracas::initial_stress
       (void)material;
     }
 
-    /// sigma0 (xx, yy, xy) [Pa], tension positive.
+    /// sigma0 (xx, yy, xy) [Pa] at (x, y) [m], tension positive.
     virtual std::array<double, 3>
-    stress() const = 0;
+    stress(double x, double y) const = 0;
+
+    /// True if stress() is the same everywhere.
+    virtual bool
+    uniform() const
+    {
+      return false;
+    }
+
+    /// sigma0 as the parts read it (this model must outlive it).
+    core::InitialStressField
+    field() const;
 
     /// R_0 of the model [m] if it defines one, else 0 (for Mesh/Length unit =
     /// R_0).

@@ -6,6 +6,7 @@
 #include <fracas/core/couplings.h>
 #include <fracas/core/edge_quadrature.h>
 #include <fracas/core/energy_volume.h>
+#include <fracas/core/initial_stress_field.h>
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
 #include <fracas/interfaces/fields.h>
@@ -45,9 +46,9 @@ namespace fracas::interfaces
     core::InterfaceClass     interface_class = core::InterfaceClass::glue;
     /// Points per edge and their placement (the glue law uses Gauss points).
     core::EdgeQuadrature quadrature;
-    /// sigma0 (xx, yy, xy) [Pa]
-    std::array<double, 3> initial_stress = {{0, 0, 0}};
-    Batch                 batch;
+    /// sigma0 [Pa], read at the law's points (outlives the law)
+    const core::InitialStressField *initial_stress = nullptr;
+    Batch                           batch;
     /// Interface damping: beta of the dashpot Z = beta diag(rho c_p, rho c_s)
     /// / 2 on the relative velocity (doc/numerical-damping.md, "Interface
     /// damping") [-].

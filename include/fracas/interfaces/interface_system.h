@@ -47,9 +47,9 @@ namespace fracas::interfaces
     /// Adds the point geometry of the point laws to @p data and initializes
     /// every law.
     void
-    initialize(core::OfflineData          &data,
-               const core::Material       &material,
-               const std::array<double, 3> initial_stress);
+    initialize(core::OfflineData              &data,
+               const core::Material           &material,
+               const core::InitialStressField &initial_stress);
 
     /// Sum the energy terms (else they cost nothing).
     void

@@ -332,14 +332,16 @@ namespace fracas::interfaces
       for (auto *v :
            {&frame.sigma_n0, &frame.tau0, &frame.normal, &frame.shear})
         v->assign(n, 0.0);
-      const auto &sig = s.initial_stress;
+      const auto sigma0 = core::initial_stress_at_points(*s.data,
+                                                         s.interface_class,
+                                                         *s.initial_stress);
       for (std::size_t p = 0; p < n; ++p)
         {
           const double nx = points->nx[p], ny = points->ny[p];
-          const double txn[2] = {sig[0] * nx + sig[2] * ny,
-                                 sig[2] * nx + sig[1] * ny};
-          frame.sigma_n0[p]   = txn[0] * nx + txn[1] * ny;
-          frame.tau0[p]       = txn[0] * ny - txn[1] * nx;
+          const auto   txn =
+            core::InitialStressField::traction(sigma0[p], nx, ny);
+          frame.sigma_n0[p] = txn[0] * nx + txn[1] * ny;
+          frame.tau0[p]     = txn[0] * ny - txn[1] * nx;
         }
       frame.reported = points->reported;
       dashpot        = dashpot_impedance(s);

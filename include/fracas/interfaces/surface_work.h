@@ -3,6 +3,7 @@
 
 #include <fracas/base/state_archive.h>
 #include <fracas/core/energy_volume.h>
+#include <fracas/core/initial_stress_field.h>
 #include <fracas/core/offline_data.h>
 
 #include <array>
@@ -22,7 +23,7 @@ namespace fracas::interfaces
    * step by step with the leapfrog identity as the point laws sum theirs,
    *   W += sum_q w_q 1/2 (T_n + T_n+1) . (u_n+1 - u_n),
    * and the initial traction's work in closed form, sum_q w_q sigma0 n_out .
-   * u (sigma0 is constant). Each S_0 edge is counted by the rank that owns
+   * u (sigma0 at the point). Each S_0 edge is counted by the rank that owns
    * its inside cell. Runs only with energy accounting and an S_0.
    * InterfaceSystem owns it (its methods are in interface_system.cc, which
    * knows the laws).
@@ -66,8 +67,8 @@ namespace fracas::interfaces
     /// The work of sigma0 . n_out on V_0 up to displacement u (this rank)
     /// [J/m].
     double
-    initial_traction_work(const double                *u,
-                          const std::array<double, 3> &sigma0) const;
+    initial_traction_work(const double                   *u,
+                          const core::InitialStressField &sigma0) const;
 
   private:
     /// Where point j of entry e sits: the inside cell's two nodes and the

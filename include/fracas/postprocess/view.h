@@ -2,6 +2,7 @@
 #define fracas_postprocess_view_h
 
 #include <fracas/core/energy_volume.h>
+#include <fracas/core/initial_stress_field.h>
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
 
@@ -40,7 +41,7 @@ namespace fracas::postprocess
          double                             length_unit,
          const core::OfflineData           &data,
          const core::Material              &material,
-         const std::array<double, 3>       &initial_stress,
+         const core::InitialStressField    &initial_stress,
          const core::ElasticOperator       &op,
          const core::TimeIntegrator        &integrator,
          const interfaces::InterfaceSystem &interfaces,
@@ -90,8 +91,8 @@ namespace fracas::postprocess
     {
       return medium;
     }
-    /// sigma0 (xx, yy, xy) [Pa]
-    const std::array<double, 3> &
+    /// sigma0 [Pa], uniform or a field
+    const core::InitialStressField &
     initial_stress() const
     {
       return sigma0;
@@ -124,7 +125,7 @@ namespace fracas::postprocess
     double                             unit;
     const core::OfflineData           &data;
     const core::Material              &medium;
-    std::array<double, 3>              sigma0;
+    const core::InitialStressField    &sigma0;
     const core::ElasticOperator       &op;
     const core::TimeIntegrator        &ti;
     const interfaces::InterfaceSystem &system;
