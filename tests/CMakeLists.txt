@@ -59,7 +59,7 @@ endfunction()
 
 # The order matters only for the variables an area takes from one before it
 # (fault's TPV3 runs, read by energy).
-foreach(area parameters mesh mpi docs output checkpoint waves unit fault damage energy interfaces initial_stress)
+foreach(area parameters mesh mpi docs output checkpoint waves unit fault damage energy interfaces initial_stress analyses)
   include(${area}/tests.cmake)
 endforeach()
 
