@@ -55,6 +55,16 @@ set_tests_properties(fault/tpv3-200m-2-ranks PROPERTIES PROCESSORS 2)
 fracas_check(fault/tpv3-200m-same-rupture-times-1-and-2-ranks "fault/tpv3-200m-1-rank;fault/tpv3-200m-2-ranks"
   ${CHECK} same-csv --atol 1e-9
   output-tpv3-200m-1/fault/rupture_time.csv output-tpv3-200m-2/fault/rupture_time.csv)
+# 3 and 4 ranks (oversubscribed on 2 cores) give the same rupture times as
+# 1 rank to 1e-9 s (measured: identical).
+foreach(n 3 4)
+  fracas_run(fault/tpv3-200m-${n}-ranks output-tpv3-200m-${n} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n}
+    ${MPIEXEC_PREFLAGS} ${FRACAS} ${TPV3_200} --output output-tpv3-200m-${n})
+  set_tests_properties(fault/tpv3-200m-${n}-ranks PROPERTIES PROCESSORS 2)
+  fracas_check(fault/tpv3-200m-same-rupture-times-1-and-${n}-ranks "fault/tpv3-200m-1-rank;fault/tpv3-200m-${n}-ranks"
+    ${CHECK} same-csv --atol 1e-9
+    output-tpv3-200m-1/fault/rupture_time.csv output-tpv3-200m-${n}/fault/rupture_time.csv)
+endforeach()
 fracas_check(fault/energy-balance-with-rupture fault/tpv3-200m-1-rank ${CHECK} column-bound
   --columns energy_balance_residual --abs --use-max --rtol 1e-4 output-tpv3-200m-1)
 fracas_check(fault/frictional-work fault/tpv3-200m-2-ranks ${Python3_EXECUTABLE}
