@@ -78,6 +78,7 @@ namespace fracas::postprocess
           const auto xy = numbers(pair, 2, "Points", "`x, y'");
           points.push_back({{xy[0], xy[1]}});
         }
+      n_given = points.size();
       for (const std::string &line :
            Utilities::split_string_list(prm.get("Lines"), ';'))
         add_line(numbers(line, 5, "Lines", "`x0, y0, x1, y1, spacing'"));
@@ -107,9 +108,10 @@ namespace fracas::postprocess
             locator.locate(view.offline_data(), points[s][0], points[s][1]);
           const std::uint64_t best = min_over_ranks(mine, comm);
           require(best != std::numeric_limits<std::uint64_t>::max(),
-                  parameter("Points") + ": station " + std::to_string(s) +
-                    " at (" + format_number(points[s][0]) + ", " +
-                    format_number(points[s][1]) + ") m is outside the mesh.");
+                  parameter(s < n_given ? "Points" : "Lines") + ": station " +
+                    std::to_string(s) + " at (" + format_number(points[s][0]) +
+                    ", " + format_number(points[s][1]) +
+                    ") m is outside the mesh.");
           if (mine == best)
             local.push_back(
               {s,
@@ -274,6 +276,7 @@ namespace fracas::postprocess
     }
 
     std::vector<std::array<double, 2>> points;
+    std::size_t                        n_given      = 0; ///< from Points
     unsigned int                       every        = 1;
     double                             interval     = 0;
     bool                               acceleration = false;

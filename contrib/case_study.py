@@ -1,0 +1,491 @@
+#!/usr/bin/python3
+"""The paper's case study from one command: run the scenes, then draw the figures.
+
+  case_study.py run OUTPUT [--depths 2:10] [--S 1.0,0.7] [--damage both|yes|no]
+                [--ranks 2] [--build build] [--set "Section/key=value" ...]
+                [--no-stations] [--no-energy]
+      runs prm/case-study/z<d>km-S<S>-<damage|no-damage>.prm into
+      OUTPUT/<scene>/ with the postprocessors the figures read (fault,
+      energy budget, near-field stations, and for the damage scenes
+      fractures and fracture statistics). Resumable: a finished scene
+      (OUTPUT/<scene>/done.txt) is skipped, an interrupted one continues from
+      its newest checkpoint (one every 10 minutes of wall time). One progress
+      line per scene: scene, wall time, ETA for the study. Each scene's log
+      is OUTPUT/<scene>/log.txt; OUTPUT/scenes.csv gets a row per finished
+      scene (cells, steps, wall time, fracture count).
+  case_study.py figures OUTPUT
+      draws into OUTPUT/figures/ (PNG and PDF, the numbers in a CSV beside
+      each) every figure whose scenes have run; figures/README.txt lists
+      what was drawn and what was left out for want of which scene.
+
+The near-field stations: a line at y = -0.5 R_0 from x = 0 to 40 R_0 every
+R_0, and x = 12.4 R_0 (the paper's station) at y = -0.5, -1 and -2 R_0, with
+the fault-normal velocity and acceleration at 200 Hz (Sampling interval
+0.005 s). numpy and matplotlib from Debian.
+"""
+import argparse
+import csv
+import glob
+import math
+import os
+import re
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import damage_zone_width  # noqa: E402
+import energy_budget  # noqa: E402
+import paper_analyses  # noqa: E402
+import rupture_velocity  # noqa: E402
+
+STATION_LINES = "0, -0.5, 40, -0.5, 1"
+STATION_POINTS = "12.4, -0.5; 12.4, -1; 12.4, -2"
+SAMPLING = 0.005  # s: 200 Hz, for the 0.1-100 Hz band
+
+
+# --- the study's scenes -------------------------------------------------------
+
+def scene_names(depths, s_values, damage):
+    kinds = {"both": (True, False), "yes": (True,), "no": (False,)}[damage]
+    return [f"z{d}km-S{s}-{'damage' if k else 'no-damage'}" for d in depths for s in s_values for k in kinds]
+
+
+def parse_depths(text):
+    if ":" in text:
+        a, b = (int(v) for v in text.split(":"))
+        return list(range(a, b + 1))
+    return [int(v) for v in text.split(",")]
+
+
+def postprocessor_sets(damaged, stations, energy):
+    names = ["fault"] + (["energy budget"] if energy else []) + (["stations"] if stations else [])
+    names += ["fractures", "fracture statistics"] if damaged else []
+    sets = [f"Postprocessors/List of postprocessors={', '.join(names)}"]
+    if stations:
+        sets += [f"Postprocessors/stations/Lines={STATION_LINES}",
+                 f"Postprocessors/stations/Points={STATION_POINTS}",
+                 "Postprocessors/stations/Record acceleration=true",
+                 f"Postprocessors/stations/Sampling interval={SAMPLING}"]
+    return sets
+
+
+def newest_checkpoint(directory):
+    files = sorted(glob.glob(os.path.join(directory, "checkpoints", "checkpoint-*.h5")))
+    return files[-1] if files else None
+
+
+def command(a, scene, out):
+    prm = os.path.join(HERE, "..", "prm", "case-study", scene + ".prm")
+    cmd = (["mpirun", "-np", str(a.ranks)] if a.ranks > 1 else []) + [os.path.join(a.build, "fracas"), prm]
+    sets = postprocessor_sets("no-damage" not in scene, not a.no_stations, not a.no_energy)
+    sets += ["Checkpoint/Wall time interval=600"] + a.set
+    for s in sets:
+        cmd += ["--set", s]
+    cmd += ["--output", out]
+    checkpoint = newest_checkpoint(out)
+    return cmd + (["--restart", checkpoint] if checkpoint else [])
+
+
+def log_figures(log_text):
+    """cells, steps, wall [s] and R_0, c_s, c_p [SI] from a run's log."""
+    def grab(pattern, cast=float):
+        m = re.search(pattern, log_text, re.M)
+        return cast(m.group(1)) if m else math.nan
+    return {"cells": grab(r"Distributed: \d+ rank\(s\), (\d+) cells", int),
+            "steps": grab(r"^Done: (\d+) steps", int),
+            "r0": grab(r"R_0 = ([0-9.e+-]+) m, L_c"),
+            "cs": grab(r"c_s = ([0-9.e+-]+) m/s"),
+            "cp": grab(r"c_p = ([0-9.e+-]+) m/s")}
+
+
+def count_fractures(out):
+    path = os.path.join(out, "fractures.csv")
+    if not os.path.exists(path):
+        return ""
+    with open(path) as f:
+        return sum(1 for r in csv.DictReader(f) if float(r["D"]) >= 0.01)
+
+
+def run_scene(a, scene, out):
+    os.makedirs(out, exist_ok=True)
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    start = time.time()
+    with open(os.path.join(out, "log.txt"), "a") as log:
+        status = subprocess.call(command(a, scene, out), stdout=log, stderr=subprocess.STDOUT, env=env)
+    wall = time.time() - start
+    if status != 0:
+        sys.exit(f"case_study: {scene} failed (exit {status}); see {out}/log.txt. Run again to continue it.")
+    info = log_figures(open(os.path.join(out, "log.txt")).read())
+    with open(os.path.join(out, "done.txt"), "w") as f:
+        f.write(f"wall_s={wall:.1f}\n")
+    row = [scene, info["cells"], info["steps"], f"{wall:.1f}", count_fractures(out)]
+    table = os.path.join(a.output, "scenes.csv")
+    new = not os.path.exists(table)
+    with open(table, "a") as f:
+        if new:
+            f.write("scene,cells,steps,wall_s,fractures\n")
+        f.write(",".join(str(v) for v in row) + "\n")
+    return wall
+
+
+def run(a):
+    scenes = scene_names(parse_depths(a.depths), a.S.split(","), a.damage)
+    walls = []
+    for k, scene in enumerate(scenes, 1):
+        out = os.path.join(a.output, scene)
+        if os.path.exists(os.path.join(out, "done.txt")):
+            print(f"[{k}/{len(scenes)}] {scene}: done before, skipped", flush=True)
+            continue
+        walls.append(run_scene(a, scene, out))
+        left = len(scenes) - k
+        eta = left * sum(walls) / len(walls)
+        print(f"[{k}/{len(scenes)}] {scene}: {walls[-1]:.0f} s wall; study ETA {eta:.0f} s ({left} left)",
+              flush=True)
+
+
+# --- figures ------------------------------------------------------------------
+
+class Figures:
+    """Draws each figure it can; remembers what it drew and what it could not."""
+
+    def __init__(self, output):
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        self.plt = plt
+        self.output = output
+        self.directory = os.path.join(output, "figures")
+        os.makedirs(self.directory, exist_ok=True)
+        self.drawn, self.missing = [], []
+        self.scenes = sorted(d for d in os.listdir(output)
+                             if os.path.exists(os.path.join(output, d, "done.txt")))
+        self.info = {s: log_figures(open(os.path.join(output, s, "log.txt")).read()) for s in self.scenes}
+
+    def path(self, scene, *parts):
+        return os.path.join(self.output, scene, *parts)
+
+    def depths(self, s_value="1.0", kind="damage"):
+        found = [(int(m.group(1)), s) for s in self.scenes
+                 for m in [re.match(rf"z(\d+)km-S{re.escape(s_value)}-{kind}$", s)] if m]
+        return sorted(found)
+
+    def save(self, fig, name, header, rows):
+        for ext in ("png", "pdf"):
+            fig.savefig(os.path.join(self.directory, f"{name}.{ext}"), dpi=150, bbox_inches="tight")
+        self.plt.close(fig)
+        with open(os.path.join(self.directory, f"{name}.csv"), "w") as f:
+            w = csv.writer(f, lineterminator="\n")
+            w.writerow(header)
+            w.writerows(rows)
+        self.drawn.append(name)
+
+    def skip(self, name, why):
+        self.missing.append((name, why))
+
+    def write_readme(self):
+        with open(os.path.join(self.directory, "README.txt"), "w") as f:
+            f.write("Figures drawn by contrib/case_study.py figures (PNG, PDF, CSV each):\n")
+            for n in self.drawn:
+                f.write(f"  {n}\n")
+            f.write("Not drawn:\n")
+            for n, why in self.missing:
+                f.write(f"  {n}: {why}\n")
+
+
+def fracture_networks(F):
+    cases = F.depths("1.0") + F.depths("0.7")
+    if not cases:
+        return F.skip("fracture_networks", "no damage scene has run")
+    fig, axes = F.plt.subplots(len(cases), 1, figsize=(12, 2.2 * len(cases)), squeeze=False)
+    colours = {"tensile": "tab:red", "shear": "tab:blue", "mixed": "0.6"}
+    rows = []
+    for ax, (depth, scene) in zip(axes[:, 0], cases):
+        r0 = F.info[scene]["r0"]
+        seg, d_t = paper_analyses.read_fractures(F.path(scene))
+        counts = {}
+        for name, colour in colours.items():
+            pick = [i for i, v in enumerate(d_t) if paper_analyses.fracture_type(v) == name]
+            counts[name] = len(pick)
+            for i in pick:
+                ax.plot(seg[i, [0, 2]] / r0, seg[i, [1, 3]] / r0, color=colour, lw=0.5)
+        ax.set_aspect("equal")
+        ax.set_title(f"{scene}: {len(d_t)} fractures (D >= 0.01)", fontsize=8)
+        ax.set_ylabel("y / R_0")
+        rows.append([scene, depth, len(d_t), counts["tensile"], counts["shear"], counts["mixed"]])
+    axes[-1, 0].set_xlabel("x / R_0")
+    F.save(fig, "fracture_networks", ["scene", "depth_km", "fractures", "tensile", "shear", "mixed"], rows)
+
+
+def type_fractions(F):
+    cases = F.depths("1.0")
+    if not cases:
+        return F.skip("type_fractions", "no S = 1.0 damage scene has run")
+    rows = []
+    for depth, scene in cases:
+        seg, d_t = paper_analyses.read_fractures(F.path(scene))
+        lengths = [math.hypot(s[2] - s[0], s[3] - s[1]) for s in seg]
+        total = sum(lengths) or math.nan
+        share = {n: sum(l for l, v in zip(lengths, d_t) if paper_analyses.fracture_type(v) == n) / total
+                 for n in ("tensile", "shear", "mixed")}
+        rows.append([depth, share["tensile"], share["shear"], share["mixed"]])
+    fig, ax = F.plt.subplots(figsize=(5, 3.5))
+    for k, (name, colour) in enumerate((("tensile", "tab:red"), ("shear", "tab:blue"), ("mixed", "0.5"))):
+        ax.plot([r[0] for r in rows], [r[1 + k] for r in rows], "o-", color=colour, label=name)
+    ax.set_xlabel("depth [km]")
+    ax.set_ylabel("fraction of trace length")
+    ax.legend()
+    F.save(fig, "type_fractions", ["depth_km", "tensile", "shear", "mixed"], rows)
+
+
+def fracture_density(F):
+    cases = F.depths("1.0")
+    if not cases:
+        return F.skip("fracture_density", "no S = 1.0 damage scene has run")
+    maps = {}
+    for depth, scene in cases:
+        seg, _ = paper_analyses.read_fractures(F.path(scene))
+        seg = seg / F.info[scene]["r0"]
+        maps[depth] = paper_analyses.fracture_density(seg, 0.2, (-40, 40), (-4, 4))
+    reference = max(cases)[0]
+    norm = maps[reference][2].max() or math.nan
+    fig, axes = F.plt.subplots(len(cases), 1, figsize=(12, 1.6 * len(cases)), squeeze=False)
+    rows = []
+    for ax, (depth, _) in zip(axes[:, 0], cases):
+        xe, ye, p21 = maps[depth]
+        image = ax.pcolormesh(xe, ye, p21 / norm, vmin=0, vmax=1, cmap="viridis")
+        ax.set_aspect("equal")
+        ax.set_title(f"{depth} km: P21 / max at {reference} km", fontsize=8)
+        damaged = p21[p21 > 0]
+        rows.append([depth, p21.max() / norm, (damaged.mean() / norm) if damaged.size else 0.0])
+    fig.colorbar(image, ax=axes[:, 0].tolist(), shrink=0.6)
+    F.save(fig, "fracture_density", ["depth_km", "P21_max_normalised", "P21_mean_over_damaged_cells_normalised"],
+           rows)
+
+
+def rose_diagrams(F):
+    cases = F.depths("1.0")
+    if not cases:
+        return F.skip("rose_diagrams", "no S = 1.0 damage scene has run")
+    import numpy as np
+    fig, axes = F.plt.subplots(1, len(cases), subplot_kw={"projection": "polar"},
+                               figsize=(3 * len(cases), 3), squeeze=False)
+    rows = []
+    for ax, (depth, scene) in zip(axes[0], cases):
+        seg, d_t = paper_analyses.read_fractures(F.path(scene))
+        edges, result = paper_analyses.rose(seg, d_t, bins=18)
+        centres = np.radians(0.5 * (edges[:-1] + edges[1:]))
+        bottom = np.zeros(len(centres))
+        for name, colour in (("tensile", "tab:red"), ("shear", "tab:blue"), ("mixed", "0.6")):
+            ax.bar(centres, result[name], width=np.radians(10), bottom=bottom, color=colour)
+            bottom += result[name]
+        ax.set_thetamax(180)
+        ax.set_title(f"{depth} km", fontsize=8)
+        for k in range(len(centres)):
+            rows.append([depth, edges[k], edges[k + 1], result["tensile"][k], result["shear"][k], result["mixed"][k]])
+    F.save(fig, "rose_diagrams", ["depth_km", "angle_min_deg", "angle_max_deg", "tensile", "shear", "mixed"], rows)
+
+
+def rayleigh_speed(cs, cp):
+    """The Rayleigh wave speed [m/s] (the root of the Rayleigh equation)."""
+    k = (cs / cp) ** 2
+    lo, hi = 0.5, 1.0
+    for _ in range(100):
+        x = 0.5 * (lo + hi)  # c / c_s
+        c2 = x * x
+        f = (2 - c2) ** 2 - 4 * math.sqrt(max(1 - c2, 0)) * math.sqrt(max(1 - c2 * k, 0))
+        lo, hi = (lo, x) if f > 0 else (x, hi)
+    return 0.5 * (lo + hi) * cs
+
+
+def slip_rate_xt(F):
+    cases = [s for s in ("z2km-S1.0-no-damage", "z2km-S1.0-damage", "z2km-S0.7-no-damage", "z2km-S0.7-damage")
+             if s in F.scenes]
+    if not cases:
+        return F.skip("slip_rate_xt", "no 2 km scene has run")
+    import numpy as np
+    fig, axes = F.plt.subplots(1, len(cases), figsize=(4 * len(cases), 4), squeeze=False)
+    rows = []
+    for ax, scene in zip(axes[0], cases):
+        info = F.info[scene]
+        r0, cs, cp = info["r0"], info["cs"], info["cp"]
+        t, x, v = np.loadtxt(F.path(scene, "fault", "slip_rate_xt.csv"), delimiter=",", skiprows=1, unpack=True)
+        times, xs = np.unique(t), np.unique(x)
+        field = np.full((len(times), len(xs)), np.nan)
+        field[np.searchsorted(times, t), np.searchsorted(xs, x)] = v
+        ax.pcolormesh(xs / r0, times * cs / r0, np.log10(np.maximum(field, 1e-3)), vmin=-3, vmax=1, cmap="magma")
+        cr = rayleigh_speed(cs, cp)
+        times_x = rupture_velocity.read_times(F.path(scene), "t_slip_rate")
+        # The wave-speed slopes from the front at x = 3 R_0 (out of the
+        # nucleation patch), to the end of the fault data.
+        anchor = min(((x, t) for x, t in times_x if x >= 3 * r0 and math.isfinite(t)), default=None)
+        x_end, t_top = xs.max() / r0, times.max() * cs / r0
+        if anchor:
+            xa, ta = anchor[0] / r0, anchor[1] * cs / r0
+            for speed, name in ((cs, "c_s"), (cr, "c_R"), (cp, "c_p")):
+                x_out = min(x_end, xa + (t_top - ta) * speed / cs)  # where it leaves the plot
+                t_out = ta + (x_out - xa) * cs / speed
+                ax.plot([xa, x_out], [ta, t_out], "w--", lw=0.7)
+                ax.text(x_out, t_out, name, color="w", fontsize=7, ha="right", va="top")
+        prof, _ = rupture_velocity.side_profile(times_x, 1, r0, 0.5)
+        tr = rupture_velocity.transition(prof, cs, 3 * r0, 2 * r0)
+        if math.isfinite(tr):
+            ax.axvline(tr / r0, color="c", lw=0.8)
+        ax.set_xlim(0, x_end)
+        ax.set_ylim(0, t_top)
+        ax.set_title(f"{scene}\ntransition {tr / r0:.1f} R_0" if math.isfinite(tr) else f"{scene}\nno transition",
+                     fontsize=8)
+        ax.set_xlabel("x / R_0")
+        rows.append([scene, tr / r0, cr / cs])
+    axes[0, 0].set_ylabel("t c_s / R_0")
+    F.save(fig, "slip_rate_xt", ["scene", "transition_right_R0", "c_R_over_c_s"], rows)
+
+
+def rupture_speed(F):
+    cases = [s for s in F.scenes if s.startswith("z2km-")]
+    if not cases:
+        return F.skip("rupture_velocity", "no 2 km scene has run")
+    fig, ax = F.plt.subplots(figsize=(7, 4))
+    rows = []
+    for scene in cases:
+        info = F.info[scene]
+        prof, _ = rupture_velocity.side_profile(rupture_velocity.read_times(F.path(scene), "t_slip_rate"), 1,
+                                                info["r0"], 0.5)
+        finite = [(x / info["r0"], min(v / info["cs"], 2.0)) for x, v, _ in prof if math.isfinite(v)]
+        ax.plot([p[0] for p in finite], [p[1] for p in finite], label=scene, lw=0.8)
+        rows += [[scene, x, v] for x, v in finite]
+    info = F.info[cases[0]]
+    cr = rayleigh_speed(info["cs"], info["cp"]) / info["cs"]
+    ax.axhspan(cr, 1.0, color="0.85", label="forbidden c_R < v < c_s")
+    ax.axhline(info["cp"] / info["cs"], color="k", ls=":", lw=0.7)
+    ax.set_xlabel("x / R_0")
+    ax.set_ylabel("v_r / c_s (capped at 2)")
+    ax.legend(fontsize=7)
+    F.save(fig, "rupture_velocity", ["scene", "x_R0", "speed_over_cs"], rows)
+
+
+def energy_ratio(F):
+    cases = F.depths("1.0")
+    have = [(d, s) for d, s in cases if os.path.exists(F.path(s, "energy.csv"))]
+    if not have:
+        return F.skip("energy_ratio", "no S = 1.0 damage scene with energy.csv")
+    fig, (ax1, ax2) = F.plt.subplots(1, 2, figsize=(10, 4))
+    rows = []
+    for depth, scene in have:
+        r0 = F.info[scene]["r0"]
+        budget = energy_budget.read(F.path(scene))
+        pts = [(r["L"] / r0, r["EG_off"] / r["EG_on"]) for r in budget if r["EG_on"] > 0]
+        ax1.plot([p[0] for p in pts], [p[1] for p in pts], label=f"{depth} km")
+        twin = scene.replace("-damage", "-no-damage")
+        eta = energy_budget.efficiency(budget[-1])
+        eta_twin = (energy_budget.efficiency(energy_budget.read(F.path(twin))[-1])
+                    if os.path.exists(F.path(twin, "energy.csv")) else math.nan)
+        rows.append([depth, pts[-1][1] if pts else math.nan, eta, eta_twin, 1 - eta / eta_twin])
+    ax1.set_xlabel("ruptured length L / R_0")
+    ax1.set_ylabel("E_G^off / E_G^on")
+    ax1.legend(fontsize=7)
+    ax2.plot([r[0] for r in rows], [r[2] for r in rows], "o-", label="eta_r with damage")
+    ax2.plot([r[0] for r in rows], [r[3] for r in rows], "s--", label="eta_r without")
+    ax2.set_xlabel("depth [km]")
+    ax2.set_ylabel("eta_r at the end")
+    ax2.legend(fontsize=7)
+    F.save(fig, "energy_ratio", ["depth_km", "EG_off_over_EG_on_end", "eta_r_damage", "eta_r_no_damage",
+                                 "delta_eta_r"], rows)
+
+
+def damage_zone(F):
+    cases = F.depths("1.0")
+    if not cases:
+        return F.skip("damage_zone_width", "no S = 1.0 damage scene has run")
+    rows = []
+    for depth, scene in cases:
+        points = damage_zone_width.midpoints(F.path(scene), 0.01, F.info[scene]["r0"])
+        row = [depth]
+        for station in (5, 10, 20):
+            row.append(damage_zone_width.envelope(points, 1, station - 0.25, 0.5, -1))
+            mean, error, _, _, _ = damage_zone_width.along_fault_width(points, station - 2.5, station + 2.5)
+            row += [mean, error]
+        rows.append(row)
+    fig, ax = F.plt.subplots(figsize=(5, 3.5))
+    for k, station in enumerate((5, 10, 20)):
+        ax.errorbar([r[0] for r in rows], [r[2 + 3 * k] for r in rows], yerr=[r[3 + 3 * k] for r in rows],
+                    fmt="o-", label=f"x = {station} R_0 (mean over +-2.5 R_0)")
+        ax.plot([r[0] for r in rows], [r[1 + 3 * k] for r in rows], "x", color=f"C{k}")
+    ax.set_xlabel("depth [km]")
+    ax.set_ylabel("damage-zone width / R_0 (extensional side)")
+    ax.legend(fontsize=7)
+    header = ["depth_km"]
+    for station in (5, 10, 20):
+        header += [f"single_column_x{station}_R0", f"mean_x{station}_R0", f"error_x{station}_R0"]
+    F.save(fig, "damage_zone_width", header, rows)
+
+
+def near_field_spectra(F):
+    cases = [s for s in ("z2km-S1.0-damage", "z2km-S1.0-no-damage") if os.path.exists(F.path(s, "stations"))]
+    if not cases:
+        return F.skip("near_field_spectra", "no 2 km S = 1.0 scene with stations")
+    import numpy as np
+    fig, (ax1, ax2) = F.plt.subplots(1, 2, figsize=(10, 4))
+    rows = []
+    for scene in cases:
+        r0, cp = F.info[scene]["r0"], F.info[scene]["cp"]
+        data = np.genfromtxt(F.path(scene, "stations", "stations.csv"), delimiter=",", names=True)
+        for station in np.unique(data["station"]).astype(int):
+            rec = data[data["station"] == station]
+            x, y = rec["x"][0] / r0, rec["y"][0] / r0
+            if abs(y + 0.5) > 0.01:  # R_0 from the log has 4 digits
+                continue
+            arrival = math.hypot(x, y) * r0 / cp  # the first (P) arrival from the hypocentre
+            f, amp = paper_analyses.amplitude_spectrum(rec["t"], rec["ay"], t_start=arrival)
+            fc = paper_analyses.critical_frequency(f, amp, (0.2, 2.0), f_max=100.0)
+            rows.append([scene, x, y, fc])
+            if abs(x - 12.4) < 0.01:
+                ax2.loglog(f[1:], amp[1:], label=scene, lw=0.7)
+        line = [r for r in rows if r[0] == scene]
+        ax1.plot([r[1] for r in line], [r[3] for r in line], "o-", label=scene)
+    ax1.set_xlabel("x / R_0 (y = -0.5 R_0)")
+    ax1.set_ylabel("f_crit [Hz]")
+    ax1.legend(fontsize=7)
+    ax2.set_xlabel("f [Hz]")
+    ax2.set_ylabel("|A_y| [m/s] at x = 12.4 R_0")
+    ax2.legend(fontsize=7)
+    F.save(fig, "near_field_spectra", ["scene", "x_R0", "y_R0", "f_crit_Hz"], rows)
+
+
+def figures(a):
+    F = Figures(a.output)
+    for draw in (fracture_networks, type_fractions, fracture_density, rose_diagrams, damage_zone, slip_rate_xt,
+                 rupture_speed, energy_ratio, near_field_spectra):
+        draw(F)
+    F.write_readme()
+    print(f"case_study: {len(F.drawn)} figures in {F.directory} ({', '.join(F.drawn)}); "
+          f"{len(F.missing)} not drawn (figures/README.txt)")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("output")
+    r.add_argument("--depths", default="2:10", help="A:B (every km) or a list, e.g. 2,6,10 [km]")
+    r.add_argument("--S", default="1.0,0.7")
+    r.add_argument("--damage", default="both", choices=("both", "yes", "no"))
+    r.add_argument("--ranks", type=int, default=2)
+    r.add_argument("--build", default="build")
+    r.add_argument("--set", action="append", default=[], help="passed to every scene")
+    r.add_argument("--no-stations", action="store_true")
+    r.add_argument("--no-energy", action="store_true")
+    f = sub.add_parser("figures")
+    f.add_argument("output")
+    a = p.parse_args()
+    if a.command == "run":
+        a.build = os.path.abspath(a.build)
+        os.makedirs(a.output, exist_ok=True)
+        run(a)
+    else:
+        figures(a)
+
+
+if __name__ == "__main__":
+    main()
