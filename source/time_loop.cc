@@ -45,6 +45,7 @@ namespace fracas
   {
     mesh::Discretization::declare_parameters(prm);
     core::MaterialParameters::declare(prm);
+    base::SceneConstants::declare_parameters(prm);
     interfaces::InterfaceSystem::declare_parameters(prm);
     core::BoundaryParameters::declare(prm);
     core::DampingParameters::declare(prm);
@@ -60,10 +61,13 @@ namespace fracas
   TimeLoop::parse_parameters(ParameterHandler &prm)
   {
     discretization->parse_parameters(prm);
-    material             = core::MaterialParameters::parse(prm);
-    initial_stress_model = initial_stress::parse_parameters(prm, material);
-    const double r0      = initial_stress_model->process_zone_size();
-    length_scale         = 1.0;
+    material = core::MaterialParameters::parse(prm);
+    constants.add({{"cs", material.c_s}, {"cp", material.c_p}}, "Material");
+    constants.parse_parameters(prm);
+    initial_stress_model =
+      initial_stress::parse_parameters(prm, material, constants.all());
+    const double r0 = initial_stress_model->process_zone_size();
+    length_scale    = 1.0;
     if (discretization->length_unit() == "R_0")
       {
         require(
@@ -73,23 +77,22 @@ namespace fracas
         length_scale = r0;
         discretization->scale_lengths(length_scale);
       }
-    Constants constants = initial_stress_model->scene_constants();
-    constants["cs"]     = material.c_s;
-    constants["cp"]     = material.c_p;
-    interfaces.parse_parameters(prm, constants);
+    constants.add(initial_stress_model->scene_constants(),
+                  "Initial stress/" + prm.get({"Initial stress"}, "Model"));
+    interfaces.parse_parameters(prm, constants.all());
     discretization->set_fault_on_one_rank(interfaces.fault_on_one_rank());
     boundary_parameters.parse(prm);
-    damping.parse(prm, constants);
+    damping.parse(prm, constants.all());
     initial_conditions.parse(prm);
     source.parse(prm);
-    time_parameters = core::TimeSection::parse(prm, constants);
-    checkpoint.parse(prm, constants);
+    time_parameters = core::TimeSection::parse(prm, constants.all());
+    checkpoint.parse(prm, constants.all());
     {
       std::ostringstream text;
       prm.print_parameters(text, ParameterHandler::ShortPRM);
       parameters_text = text.str();
     }
-    postprocessors.parse_parameters(prm, constants);
+    postprocessors.parse_parameters(prm, constants.all());
     postprocessors.check_required_fields(interfaces);
   }
 
@@ -121,7 +124,10 @@ namespace fracas
           << " Pa, nu = " << material.poisson_ratio()
           << ", mu = " << material.mu() << " Pa\n";
     if (pcout.is_active())
-      initial_stress_model->print(pcout.get_stream());
+      {
+        initial_stress_model->print(pcout.get_stream());
+        constants.print(pcout.get_stream());
+      }
 
     op       = std::make_unique<core::ElasticOperator>(offline,
                                                  material,

@@ -6,6 +6,7 @@
 #include <deal.II/base/timer.h>
 
 #include <fracas/base/checkpoint.h>
+#include <fracas/base/scene_constants.h>
 #include <fracas/base/state_archive.h>
 #include <fracas/core/boundary_conditions.h>
 #include <fracas/core/elastic_operator.h>
@@ -111,6 +112,7 @@ namespace fracas
     std::unique_ptr<initial_stress::Model> initial_stress_model;
     double                                 length_scale = 1;
     core::InitialStressField               sigma0;
+    base::SceneConstants                   constants;
     interfaces::InterfaceSystem            interfaces;
     core::BoundaryParameters               boundary_parameters;
     core::DampingParameters                damping;

@@ -13,10 +13,10 @@
 namespace fracas::initial_stress
 {
   /**
-   * sigma0 (xx, yy, xy) as three expressions of x, y [m] with named
-   * constants: a stress that varies along the fault or away from it. Where
-   * it is not divergence free, the body force -div sigma0 that holds it is
-   * implied (doc/model.md 2.6).
+   * sigma0 (xx, yy, xy) as three expressions of x, y [m] with the scene's
+   * constants (Scene/Constants, cs, cp): a stress that varies along the fault
+   * or away from it. Where it is not divergence free, the body force -div
+   * sigma0 that holds it is implied (doc/model.md 2.6).
    */
   class Function : public Model
   {
@@ -30,28 +30,13 @@ namespace fracas::initial_stress
                           dealii::Patterns::Anything(),
                           std::string(component) +
                             "0(x, y) [Pa], tension positive: a muparser "
-                            "expression of x, y [m] and the Constants.");
-      prm.declare_entry(
-        "Constants",
-        "",
-        dealii::Patterns::Anything(),
-        "Named constants of the expressions, `name = value, ...' [SI].");
+                            "expression of x, y [m], cs, cp and the "
+                            "Scene/Constants.");
     }
 
     void
     parse_parameters(dealii::ParameterHandler &prm) override
     {
-      Constants constants;
-      for (const std::string &pair :
-           dealii::Utilities::split_string_list(prm.get("Constants"), ','))
-        {
-          const auto nv = dealii::Utilities::split_string_list(pair, '=');
-          require(nv.size() == 2 && !nv[0].empty(),
-                  parameter("Constants") + ": <" + pair +
-                    "> is not `name = value'.");
-          constants[nv[0]] =
-            evaluate_expression(parameter("Constants"), nv[1], {});
-        }
       const char *keys[3] = {"sigma_xx", "sigma_yy", "sigma_xy"};
       for (unsigned int k = 0; k < 3; ++k)
         {
@@ -88,6 +73,6 @@ namespace fracas::initial_stress
     Function,
     "function",
     "sigma0 as muparser expressions of x, y [m] (sigma_xx, sigma_yy, sigma_xy "
-    "[Pa]) with named constants; evaluated once at every interface point and "
-    "edge point that needs it.")
+    "[Pa]) with cs, cp and the Scene/Constants; evaluated once at every "
+    "interface point and edge point that needs it.")
 } // namespace fracas::initial_stress

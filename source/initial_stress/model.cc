@@ -26,11 +26,15 @@ namespace fracas::initial_stress
 
   std::unique_ptr<Model>
   parse_parameters(dealii::ParameterHandler &prm,
-                   const core::Material     &material)
+                   const core::Material     &material,
+                   const Constants          &constants)
   {
     prm.enter_subsection("Initial stress");
-    auto result = Registry::create_parsed(
-      prm, prm.get("Model"), "Initial stress/", "Initial stress/Model", {});
+    auto result = Registry::create_parsed(prm,
+                                          prm.get("Model"),
+                                          "Initial stress/",
+                                          "Initial stress/Model",
+                                          constants);
     prm.leave_subsection();
     result->initialize(material);
     return result;

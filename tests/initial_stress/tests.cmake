@@ -18,7 +18,7 @@ fracas_run(initial_stress/arrest-function-run output-arrest-function ${FRACAS} $
   --set "Initial stress/Model=function" --set "Initial stress/function/sigma_xx=-120e6"
   --set "Initial stress/function/sigma_yy=-120e6"
   --set "Initial stress/function/sigma_xy=70e6 - 10e6 * min(max(abs(x) - X1, 0), 2000) / 1000"
-  --set "Initial stress/function/Constants=X1=6000" --output output-arrest-function)
+  --set "Scene/Constants=X1=6000" --output output-arrest-function)
 fracas_check(initial_stress/arrest-within-static-bound initial_stress/arrest-function-run ${ARREST_CHECK}
   output-arrest-function --knots ${ARREST_KNOTS} --residual 63e6 --dc 0.4)
 fracas_check(initial_stress/arrest-energy-budget initial_stress/arrest-function-run ${BUDGET}

@@ -75,3 +75,9 @@ bad_input(fault-bad-friction "Static friction = <.*> does not parse: .*Missing p
 # A scene with the glue law's old key (`Coupling', a deprecated alias of
 # `Glue law') still validates.
 fracas_test(parameters/deprecated-coupling-key ${FRACAS} --validate ${PRM_DIR}/deprecated_coupling_key.prm)
+# The scene's constants come from one provider (base::SceneConstants): a name
+# defined twice, or a malformed definition, is an error naming both sources.
+bad_input(scene-constant-defined-twice "Initial stress/depth: the constant .R0' is already defined by Scene/Constants"
+  --validate ${PROJECT_SOURCE_DIR}/prm/case-study/z2km-S1.0-damage.prm --set "Scene/Constants=R0=5")
+bad_input(scene-constant-malformed "Scene/Constants: <X1> is not .name = value'"
+  --validate ${SMALL} --set "Scene/Constants=X1")

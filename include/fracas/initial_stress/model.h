@@ -73,11 +73,12 @@ namespace fracas::initial_stress
   void
   declare_parameters(dealii::ParameterHandler &prm);
 
-  /// Reads the Initial stress section: the chosen model, parsed and
-  /// initialized with the medium.
+  /// Reads the Initial stress section: the chosen model, parsed (its
+  /// expressions see @p constants) and initialized with the medium.
   std::unique_ptr<Model>
   parse_parameters(dealii::ParameterHandler &prm,
-                   const core::Material     &material);
+                   const core::Material     &material,
+                   const Constants          &constants);
 } // namespace fracas::initial_stress
 
 #define FRACAS_REGISTER_INITIAL_STRESS(Class, name, description) \
