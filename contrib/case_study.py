@@ -453,11 +453,109 @@ def near_field_spectra(F):
     F.save(fig, "near_field_spectra", ["scene", "x_R0", "y_R0", "f_crit_Hz"], rows)
 
 
+def energy_against_depth(F):
+    """D_c^eff and Delta eta_r = 1 - eta_r / eta_r^twin at the end, per depth (S = 1.0)."""
+    have = [(d, s) for d, s in F.depths("1.0") if os.path.exists(F.path(s, "energy.csv"))]
+    if not have:
+        return F.skip("energy_against_depth", "no S = 1.0 damage scene with energy.csv")
+    rows = []
+    for depth, scene in have:
+        end = energy_budget.read(F.path(scene))[-1]
+        twin = F.path(scene.replace("-damage", "-no-damage"))
+        eta_twin = (energy_budget.efficiency(energy_budget.read(twin)[-1])
+                    if os.path.exists(os.path.join(twin, "energy.csv")) else math.nan)
+        rows.append([depth, end["Dc_eff"], 1 - energy_budget.efficiency(end) / eta_twin])
+    fig, (ax1, ax2) = F.plt.subplots(1, 2, figsize=(9, 3.5))
+    ax1.plot([r[0] for r in rows], [r[1] for r in rows], "o-")
+    ax1.set_xlabel("depth [km]")
+    ax1.set_ylabel("D_c^eff [m]")
+    ax2.plot([r[0] for r in rows], [r[2] for r in rows], "o-")
+    ax2.set_xlabel("depth [km]")
+    ax2.set_ylabel("Delta eta_r = 1 - eta_r / eta_r^no damage")
+    F.save(fig, "energy_against_depth", ["depth_km", "Dc_eff_m", "delta_eta_r"], rows)
+
+
+def stacked_budget(F):
+    """The paper's Figure 16 layout: every term of the budget, numerical ones
+    included, as a share of -(Delta W + E_S0^0), against the ruptured length."""
+    scene = "z2km-S1.0-damage"
+    if not os.path.exists(F.path(scene, "energy.csv")):
+        return F.skip("stacked_budget", f"{scene} with energy.csv has not run")
+    r0 = F.info[scene]["r0"]
+    used = [r for r in energy_budget.read(F.path(scene)) if r["L"] > 0 and -(r["dW"] + r["ES0"]) > 0]
+    if not used:
+        return F.skip("stacked_budget", f"{scene}: no rupture inside V_0")
+    fig, ax = F.plt.subplots(figsize=(8, 4))
+    length = [r["L"] / r0 for r in used]
+    bottom = [0.0] * len(used)
+    rows = [[L] for L in length]
+    for key, label in energy_budget.STACK:
+        share = [r.get(key, 0.0) / -(r["dW"] + r["ES0"]) for r in used]
+        top = [b + x for b, x in zip(bottom, share)]
+        ax.fill_between(length, bottom, top, label=label)
+        bottom = top
+        for row, x in zip(rows, share):
+            row.append(x)
+    ax.plot(length, bottom, "k-", lw=0.8, label="sum (1 = balance)")
+    ax.set_xlabel("ruptured length L / R_0")
+    ax.set_ylabel("share of -(Delta W + E_S0^0)")
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
+    F.save(fig, "stacked_budget", ["L_R0"] + [k for k, _ in energy_budget.STACK], rows)
+
+
+def station_records(F, scene):
+    import numpy as np
+    data = np.genfromtxt(F.path(scene, "stations", "stations.csv"), delimiter=",", names=True)
+    r0 = F.info[scene]["r0"]
+    return {int(k): data[data["station"] == k] for k in np.unique(data["station"])}, r0
+
+
+def record_section(F):
+    """Fault-normal acceleration at x = 12.4 R_0, y = -0.5, -1, -2 R_0, and the
+    spectrogram at y = -0.5 R_0 (normalised by its maximum over time per
+    frequency, as the paper's Figure 12)."""
+    scene = "z2km-S1.0-damage"
+    if not os.path.exists(F.path(scene, "stations", "stations.csv")):
+        return F.skip("record_section", f"{scene} with stations has not run")
+    import numpy as np
+    records, r0 = station_records(F, scene)
+    chosen = sorted((rec["y"][0] / r0, rec) for rec in records.values() if abs(rec["x"][0] / r0 - 12.4) < 0.01)
+    if not chosen:
+        return F.skip("record_section", "no station at x = 12.4 R_0")
+    fig, (ax1, ax2) = F.plt.subplots(2, 1, figsize=(8, 6))
+    rows = []
+    for k, (y, rec) in enumerate(sorted(chosen, key=lambda c: -c[0])):
+        peak = np.abs(rec["ay"]).max() or 1.0
+        ax1.plot(rec["t"], rec["ay"] / peak + 2 * k, lw=0.6, label=f"y = {y:.1f} R_0 (peak {peak:.3g} m/s^2)")
+        rows.append([y, peak])
+    ax1.set_xlabel("t [s]")
+    ax1.set_ylabel("a_y / peak (offset)")
+    ax1.legend(fontsize=7)
+    near = min(chosen, key=lambda c: abs(c[0] + 0.5))[1]
+    dt = float(np.median(np.diff(near["t"])))
+    width = max(16, int(round(0.5 / dt)))
+    hop = max(1, width // 8)
+    starts = list(range(0, len(near) - width, hop))
+    if starts:
+        window = paper_analyses.tukey(width, 0.5)
+        power = np.array([np.abs(np.fft.rfft(near["ay"][i:i + width] * window)) for i in starts]).T
+        power /= np.maximum(power.max(axis=1, keepdims=True), 1e-300)
+        f = np.fft.rfftfreq(width, dt)
+        ax2.pcolormesh(near["t"][starts] + 0.5 * width * dt, f, power, cmap="viridis", shading="auto")
+        ax2.set_yscale("symlog", linthresh=1.0)
+        ax2.set_ylim(0.5, min(100.0, f[-1]))
+    ax2.set_xlabel("t [s]")
+    ax2.set_ylabel("f [Hz] (y = -0.5 R_0)")
+    F.save(fig, "record_section", ["y_R0", "peak_acceleration_m_s2"], rows)
+
+
 def figures(a):
     F = Figures(a.output)
     for draw in (fracture_networks, type_fractions, fracture_density, rose_diagrams, damage_zone, slip_rate_xt,
-                 rupture_speed, energy_ratio, near_field_spectra):
+                 rupture_speed, energy_ratio, energy_against_depth, stacked_budget, near_field_spectra,
+                 record_section):
         draw(F)
+    F.skip("potential_failure", "needs the visualization output of a scene: contrib/potential_failure.py DIR")
     F.write_readme()
     print(f"case_study: {len(F.drawn)} figures in {F.directory} ({', '.join(F.drawn)}); "
           f"{len(F.missing)} not drawn (figures/README.txt)")

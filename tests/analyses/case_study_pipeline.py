@@ -34,6 +34,10 @@ EXPECTED = {
     "rupture_velocity": ["scene", "x_R0", "speed_over_cs"],
     "energy_ratio": ["depth_km", "EG_off_over_EG_on_end", "eta_r_damage", "eta_r_no_damage", "delta_eta_r"],
     "near_field_spectra": ["scene", "x_R0", "y_R0", "f_crit_Hz"],
+    "energy_against_depth": ["depth_km", "Dc_eff_m", "delta_eta_r"],
+    "stacked_budget": ["L_R0", "ER", "EK", "EG_on", "EG_off", "EH_on", "EH_off", "E_viscous", "E_springs",
+                       "E_dashpot"],
+    "record_section": ["y_R0", "peak_acceleration_m_s2"],
 }
 MAY_BE_NAN = {("slip_rate_xt", "transition_right_R0"), ("near_field_spectra", "f_crit_Hz")}
 
