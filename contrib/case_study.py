@@ -166,6 +166,14 @@ class Figures:
     def path(self, scene, *parts):
         return os.path.join(self.output, scene, *parts)
 
+    def s1_damage_cases(self, figure):
+        """The S = 1.0 damage scenes by depth, or [] and the figure marked as
+        not drawn."""
+        cases = self.depths("1.0")
+        if not cases:
+            self.skip(figure, "no S = 1.0 damage scene has run")
+        return cases
+
     def depths(self, s_value="1.0", kind="damage"):
         found = [(int(m.group(1)), s) for s in self.scenes
                  for m in [re.match(rf"z(\d+)km-S{re.escape(s_value)}-{kind}$", s)] if m]
@@ -219,9 +227,9 @@ def fracture_networks(F):
 
 
 def type_fractions(F):
-    cases = F.depths("1.0")
+    cases = F.s1_damage_cases("type_fractions")
     if not cases:
-        return F.skip("type_fractions", "no S = 1.0 damage scene has run")
+        return
     rows = []
     for depth, scene in cases:
         seg, d_t = paper_analyses.read_fractures(F.path(scene))
@@ -240,9 +248,9 @@ def type_fractions(F):
 
 
 def fracture_density(F):
-    cases = F.depths("1.0")
+    cases = F.s1_damage_cases("fracture_density")
     if not cases:
-        return F.skip("fracture_density", "no S = 1.0 damage scene has run")
+        return
     maps = {}
     for depth, scene in cases:
         seg, _ = paper_analyses.read_fractures(F.path(scene))
@@ -265,9 +273,9 @@ def fracture_density(F):
 
 
 def rose_diagrams(F):
-    cases = F.depths("1.0")
+    cases = F.s1_damage_cases("rose_diagrams")
     if not cases:
-        return F.skip("rose_diagrams", "no S = 1.0 damage scene has run")
+        return
     import numpy as np
     fig, axes = F.plt.subplots(1, len(cases), subplot_kw={"projection": "polar"},
                                figsize=(3 * len(cases), 3), squeeze=False)
@@ -395,9 +403,9 @@ def energy_ratio(F):
 
 
 def damage_zone(F):
-    cases = F.depths("1.0")
+    cases = F.s1_damage_cases("damage_zone_width")
     if not cases:
-        return F.skip("damage_zone_width", "no S = 1.0 damage scene has run")
+        return
     rows = []
     for depth, scene in cases:
         points = damage_zone_width.midpoints(F.path(scene), 0.01, F.info[scene]["r0"])
