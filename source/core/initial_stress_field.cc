@@ -24,20 +24,17 @@ namespace fracas::core
         const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
         const double       *x =
           &data.cells.coordinates[6 * std::size_t(in.cell_minus[i])];
-        const double *a = x + 2 * nodes[0], *b = x + 2 * nodes[1];
-        for (const double s : edge_gauss_positions)
+        const auto integrals = edge_stress_integrals(sigma0,
+                                                     x + 2 * nodes[0],
+                                                     x + 2 * nodes[1],
+                                                     in.length[i]);
+        for (unsigned int end = 0; end < 2; ++end)
           {
-            const auto value =
-              sigma0.at((1 - s) * a[0] + s * b[0], (1 - s) * a[1] + s * b[1]);
-            for (unsigned int end = 0; end < 2; ++end)
-              {
-                const double share =
-                  0.5 * in.length[i] * (end == 0 ? 1 - s : s);
-                auto &r = result[points.interface_point
-                                   [2 * std::size_t(i - in.begin[k]) + end]];
-                for (unsigned int m = 0; m < 3; ++m)
-                  r[m] += share * value[m];
-              }
+            auto &r =
+              result[points.interface_point[2 * std::size_t(i - in.begin[k]) +
+                                            end]];
+            for (unsigned int m = 0; m < 3; ++m)
+              r[m] += integrals[end][m];
           }
       }
     for (std::size_t p = 0; p < points.n(); ++p)

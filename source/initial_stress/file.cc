@@ -102,14 +102,14 @@ namespace fracas::initial_stress
         {
           line = line.substr(0, line.find('#'));
           std::replace(line.begin(), line.end(), ',', ' ');
+          if (line.find_first_not_of(" \t\r") == std::string::npos)
+            continue; // blank or comment only
           std::istringstream words(line);
           double             v[5];
           unsigned int       n = 0;
           while (n < 5 && words >> v[n])
             ++n;
           std::string rest;
-          if (n == 0 && !(words.clear(), words >> rest))
-            continue;
           require(n == 5 && !(words >> rest) &&
                     std::isfinite(v[0] + v[1] + v[2] + v[3] + v[4]),
                   where + ", line " + std::to_string(number) +

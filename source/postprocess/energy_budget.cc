@@ -77,20 +77,10 @@ namespace fracas::postprocess
                         const double                    ny,
                         const double                    length)
     {
-      std::array<double, 4> f{};
-      for (const double s : core::edge_gauss_positions)
-        {
-          const auto t = core::InitialStressField::traction(
-            sigma0.at((1 - s) * a[0] + s * b[0], (1 - s) * a[1] + s * b[1]),
-            nx,
-            ny);
-          for (unsigned int d = 0; d < 2; ++d)
-            {
-              f[d] += 0.5 * length * (1 - s) * t[d];
-              f[2 + d] += 0.5 * length * s * t[d];
-            }
-        }
-      return f;
+      const auto integrals = core::edge_stress_integrals(sigma0, a, b, length);
+      const auto fa = core::InitialStressField::traction(integrals[0], nx, ny);
+      const auto fb = core::InitialStressField::traction(integrals[1], nx, ny);
+      return {{fa[0], fa[1], fb[0], fb[1]}};
     }
 
     /// The fields read from each point law (with accounting, declared:

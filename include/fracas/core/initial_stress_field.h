@@ -86,6 +86,32 @@ namespace fracas::core
   /// The two 2-point Gauss positions on an edge, as fractions of its length.
   inline constexpr std::array<double, 2> edge_gauss_positions = {
     {0.21132486540518711775, 0.78867513459481288225}};
+
+  /**
+   * int sigma0 N_a ds and int sigma0 N_b ds over the straight edge from a to
+   * b (N the edge's linear shape functions), by 2-point Gauss [Pa m]: the
+   * one edge rule of sigma0, shared by the split-node vertices' mean and the
+   * energy budget's nodal forces.
+   */
+  inline std::array<InitialStressField::Tensor, 2>
+  edge_stress_integrals(const InitialStressField &sigma0,
+                        const double             *a,
+                        const double             *b,
+                        const double              length)
+  {
+    std::array<InitialStressField::Tensor, 2> result{};
+    for (const double s : edge_gauss_positions)
+      {
+        const auto value =
+          sigma0.at((1 - s) * a[0] + s * b[0], (1 - s) * a[1] + s * b[1]);
+        for (unsigned int m = 0; m < 3; ++m)
+          {
+            result[0][m] += 0.5 * length * (1 - s) * value[m];
+            result[1][m] += 0.5 * length * s * value[m];
+          }
+      }
+    return result;
+  }
 } // namespace fracas::core
 
 #endif
