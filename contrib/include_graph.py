@@ -29,13 +29,13 @@ FLOORS = [
     ("data: precomputed arrays, the medium, contracts of the parts", [
         "core/material.h", "core/offline_data.h", "core/edge_quadrature.h",
         "core/constant_strain.h", "core/leapfrog_work.h", "core/couplings.h",
-        "core/energy_volume.h", "core/initial_stress_field.h", "core/point_source.h", "core/ghost_exchange.h",
+        "energy/*", "core/initial_stress_field.h", "core/point_source.h", "core/ghost_exchange.h",
         "core/boundary_conditions.h", "interfaces/fields.h"]),
     ("plugin contracts and their building blocks", [
         "interfaces/interface_law.h", "interfaces/springs.h",
         "interfaces/glue_dashpot.h", "interfaces/kernel_law.h",
         "interfaces/point_law.h", "interfaces/nucleation.h",
-        "interfaces/surface_work.h", "initial_stress/*",
+        "initial_stress/*",
         "postprocess/postprocessor.h", "postprocess/view.h",
         "postprocess/fractures.h"]),
     ("the parts: operators, integrator, interface system", [

@@ -110,10 +110,12 @@ namespace fracas
                                  [this](bool on_fault, double x, double y) {
                                    return interfaces.classify(on_fault, x, y);
                                  });
-      sigma0 = initial_stress_model->field();
-      interfaces.initialize(offline, material, sigma0);
-      energy_volume = core::locate_energy_volume(offline, comm);
-      interfaces.set_energy_volume(energy_volume);
+      sigma0        = initial_stress_model->field();
+      energy_volume = energy::locate_volume(offline, comm);
+      // The energies are summed only if a postprocessor asks.
+      if (postprocessors.needs_energy_accounting())
+        ledger = std::make_unique<energy::Ledger>(offline, energy_volume);
+      interfaces.initialize(offline, material, sigma0, ledger.get());
     }
     if (restart_state)
       check_restart_mesh();
@@ -180,13 +182,12 @@ namespace fracas
                                           *op,
                                           *integrator,
                                           interfaces,
-                                          energy_volume);
-    // The energies are summed only if a postprocessor asks; then the state
-    // at t = 0 (F_0 included) before the postprocessors first look at it.
-    const bool accounting = postprocessors.needs_energy_accounting();
-    interfaces.set_accounting(accounting);
-    interfaces.check_declared_fields();
-    integrator->set_accounting(accounting);
+                                          energy_volume,
+                                          ledger.get());
+    // With accounting, the state at t = 0 (F_0 included) before the
+    // postprocessors first look at it.
+    interfaces.check_declared_fields(comm);
+    integrator->set_accounting(ledger != nullptr);
     initial_conditions.apply(offline,
                              integrator->displacement(),
                              integrator->initial_velocity());

@@ -10,12 +10,13 @@
 #include <fracas/base/state_archive.h>
 #include <fracas/core/boundary_conditions.h>
 #include <fracas/core/elastic_operator.h>
-#include <fracas/core/energy_volume.h>
 #include <fracas/core/ghost_exchange.h>
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
 #include <fracas/core/part_parameters.h>
 #include <fracas/core/time_integrator.h>
+#include <fracas/energy/ledger.h>
+#include <fracas/energy/volume.h>
 #include <fracas/initial_stress/model.h>
 #include <fracas/interfaces/interface_system.h>
 #include <fracas/mesh/discretization.h>
@@ -103,11 +104,13 @@ namespace fracas
     std::uint64_t
     mesh_hash() const;
 
-    MPI_Comm                               comm;
-    dealii::ConditionalOStream             pcout;
-    std::unique_ptr<mesh::Discretization>  discretization;
-    core::OfflineData                      offline;
-    core::EnergyVolume                     energy_volume;
+    MPI_Comm                              comm;
+    dealii::ConditionalOStream            pcout;
+    std::unique_ptr<mesh::Discretization> discretization;
+    core::OfflineData                     offline;
+    energy::Volume                        energy_volume;
+    /// The energy accounts (only if a postprocessor needs energies).
+    std::unique_ptr<energy::Ledger>        ledger;
     core::Material                         material;
     std::unique_ptr<initial_stress::Model> initial_stress_model;
     double                                 length_scale = 1;

@@ -87,7 +87,8 @@ namespace fracas::interfaces
     point(const std::size_t p,
           const std::size_t b,
           const double      opening,
-          const double      slip) const
+          const double      slip,
+          energy::WorkIncrement &) const
     {
       const double k = stiffness[b];
       const auto   t =

@@ -24,8 +24,8 @@ namespace fracas::interfaces
    * the initial opening sigma_n0 / k_n and slip tau0 / k_t), k = factor E / h
    * per interface. The parameters are functions of x, y (evaluated once;
    * stored per point only if they vary). Per point: the state (every step),
-   * the activation time and damage type (when they change), and with energy
-   * accounting the work of each mechanism.
+   * the activation time and damage type (when they change); with energy
+   * accounting the point function returns the work of each mechanism.
    */
   class Cohesive : public PointLaw<Cohesive, BreakableLaw>
   {
@@ -94,44 +94,7 @@ namespace fracas::interfaces
       loading_factor = prm.get_double("Elastic loading factor");
     }
 
-    std::vector<EnergyTerm>
-    energy_terms() const override
-    {
-      if (!accounting)
-        return {};
-      std::vector<EnergyTerm> terms = {
-        {"breakable_work", reported_integral(frame.dissipated)},
-        {"breakable_mode_one", reported_integral(mode_one)},
-        {"breakable_mode_two", reported_integral(mode_two)},
-        {"breakable_frictional_work", reported_integral(friction_work)},
-        {"breakable_heat", reported_integral(heat)}};
-      if (!dashpot_work.empty())
-        terms.push_back({"breakable_dashpot", reported_integral(dashpot_work)});
-      return terms;
-    }
-
-    void
-    set_accounting(const bool on) override
-    {
-      PointLaw::set_accounting(on);
-      const std::size_t n = on ? points->n() : 0;
-      for (auto *v : {&mode_one, &mode_two, &friction_work, &heat})
-        v->assign(n, 0.0);
-      const bool damped = on && !dashpot_jump.empty();
-      dashpot_traction.assign(damped ? 2 * n : 0, 0.0);
-      dashpot_work.assign(damped ? n : 0, 0.0);
-      if (damped)
-        add_field(Field::dashpot_work, &dashpot_work);
-      if (on)
-        {
-          add_field(Field::mode_one_work, &mode_one);
-          add_field(Field::mode_two_work, &mode_two);
-          add_field(Field::frictional_work, &friction_work);
-          add_field(Field::heat, &heat);
-        }
-    }
-
-    /// (dashpot_work only where the dashpot acts: not declared.)
+    /// (dashpot_work only where the dashpot acts: PointLaw adds it.)
     void
     declare_law_fields(FieldSet &set) const
     {
@@ -205,13 +168,7 @@ namespace fracas::interfaces
              {"slip", &slip_out},
              {"damage_type", &damage_type},
              {"activation", &activation},
-             {"mode_one", &mode_one},
-             {"mode_two", &mode_two},
-             {"friction_work", &friction_work},
-             {"heat", &heat},
              {"dashpot_jump", &dashpot_jump},
-             {"dashpot_traction", &dashpot_traction},
-             {"dashpot_work", &dashpot_work},
              {"largest_opening", &largest_opening}})
         archive.io_fixed(name, *values);
     }
@@ -231,14 +188,15 @@ namespace fracas::interfaces
 
     template <bool energy>
     PointTraction
-    point(const std::size_t p,
-          const std::size_t b,
-          const double      opening,
-          const double      slip)
+    point(const std::size_t      p,
+          const std::size_t      b,
+          const double           opening,
+          const double           slip,
+          energy::WorkIncrement &work)
     {
-      PointTraction t = cohesion<energy>(p, b, opening, slip);
+      PointTraction t = cohesion<energy>(p, b, opening, slip, work);
       if (!dashpot_jump.empty())
-        add_dashpot<energy>(p, opening, slip, t);
+        add_dashpot(p, opening, slip, t);
       return t;
     }
 
@@ -246,10 +204,11 @@ namespace fracas::interfaces
     /// The cohesive law's traction at point p.
     template <bool energy>
     PointTraction
-    cohesion(const std::size_t p,
-             const std::size_t b,
-             const double      opening,
-             const double      slip)
+    cohesion(const std::size_t      p,
+             const std::size_t      b,
+             const double           opening,
+             const double           slip,
+             energy::WorkIncrement &work)
     {
       const double k = stiffness[b];
       // Fast path: an intact point (D = 0 means no plastic slip and no
@@ -268,16 +227,15 @@ namespace fracas::interfaces
                 return {normal, shear};
             }
         }
-      return general_point<energy>(p, k, opening, slip);
+      return general_point<energy>(p, k, opening, slip, work);
     }
 
     /**
      * The interface dashpot (1 - D) Z [v] added to the traction, [v] =
      * ([u]_n+1 - [u]_n) / dt in the edge frame (0 at the first evaluation);
-     * with accounting its work on the jump by the leapfrog identity, as the
-     * frame's: the budget's E_dashpot, taken out of the point's springs.
+     * its part of the traction is returned for the ledger (the budget's
+     * E_dashpot, taken out of the point's springs).
      */
-    template <bool energy>
     void
     add_dashpot(const std::size_t p,
                 const double      opening,
@@ -294,23 +252,18 @@ namespace fracas::interfaces
                    ts         = intact * dashpot[1] * ds * inv_dt;
       t.normal += tn;
       t.shear += ts;
-      if constexpr (energy)
-        {
-          double *before = &dashpot_traction[2 * p];
-          dashpot_work[p] +=
-            0.5 * ((before[0] + tn) * dn + (before[1] + ts) * ds);
-          before[0] = tn;
-          before[1] = ts;
-        }
+      t.dashpot_normal = tn;
+      t.dashpot_shear  = ts;
     }
 
     /// Any point: the full law, its state updated.
     template <bool energy>
     PointTraction
-    general_point(const std::size_t p,
-                  const double      k,
-                  const double      opening,
-                  const double      slip)
+    general_point(const std::size_t      p,
+                  const double           k,
+                  const double           opening,
+                  const double           slip,
+                  energy::WorkIncrement &work)
     {
       laws::CohesiveParameters law = parameters(p);
       law.normal_stiffness = law.tangent_stiffness = k;
@@ -342,10 +295,10 @@ namespace fracas::interfaces
       slip_out[p]    = state.plastic_slip;
       if constexpr (energy)
         {
-          mode_one[p] += t.mode_one;
-          mode_two[p] += t.mode_two;
-          friction_work[p] += t.friction;
-          heat[p] += t.heat;
+          work.mode_one = t.mode_one;
+          work.mode_two = t.mode_two;
+          work.friction = t.friction;
+          work.heat     = t.heat;
         }
       return {t.normal, t.shear};
     }
@@ -420,11 +373,9 @@ namespace fracas::interfaces
       opening_out, slip_out;
     // Per point, when they change:
     std::vector<double> damage_type, activation;
-    // Per point, with energy accounting only:
-    std::vector<double> mode_one, mode_two, friction_work, heat;
     // Per point, with the interface dashpot only: the last jump (opening,
-    // slip); with accounting, its last traction (2) and its work.
-    std::vector<double> dashpot_jump, dashpot_traction, dashpot_work;
+    // slip).
+    std::vector<double> dashpot_jump;
     // With the rate-limited cohesion only: the largest opening per point.
     bool                delayed = false;
     std::vector<double> largest_opening;

@@ -4,7 +4,6 @@
 
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
-#include <fracas/core/leapfrog_work.h>
 #include <fracas/core/offline_data_builder.h>
 #include <fracas/interfaces/interface_system.h>
 
@@ -166,9 +165,11 @@ namespace fracas::interfaces
   void
   InterfaceSystem::initialize(core::OfflineData              &offline,
                               const core::Material           &material,
-                              const core::InitialStressField &initial_stress)
+                              const core::InitialStressField &initial_stress,
+                              energy::Ledger                 *energy_ledger)
   {
-    data = &offline;
+    data   = &offline;
+    ledger = energy_ledger;
     for (unsigned int k = 0; k < core::n_interface_classes; ++k)
       if (laws[k])
         {
@@ -185,8 +186,9 @@ namespace fracas::interfaces
           setup.initial_stress = &initial_stress;
           setup.dashpot_fraction =
             c == core::InterfaceClass::fault ? 0.0 : dashpot_fraction;
-          setup.batch = {offline.interfaces.begin[k],
-                         offline.interfaces.begin[k + 1]};
+          setup.batch  = {offline.interfaces.begin[k],
+                          offline.interfaces.begin[k + 1]};
+          setup.ledger = ledger;
           if (c != core::InterfaceClass::glue && laws[k]->split_nodes())
             core::add_vertex_point_geometry(offline, c);
           else if (c != core::InterfaceClass::glue)
@@ -197,28 +199,12 @@ namespace fracas::interfaces
                                      setup.quadrature.w);
           laws[k]->initialize(setup);
         }
-  }
-
-  void
-  InterfaceSystem::set_accounting(const bool on)
-  {
-    accounting = on;
-    for (auto &l : laws)
-      if (l)
-        l->set_accounting(on);
-  }
-
-  void
-  InterfaceSystem::set_energy_volume(const core::EnergyVolume &volume)
-  {
-    surface = std::make_unique<SurfaceWork>();
-    for (auto &l : laws)
-      if (l)
-        l->set_energy_volume(volume);
-    if (!volume.whole_domain)
-      surface->initialize(*data, volume, [this](std::uint32_t i) {
-        return law_of_interface(i);
-      });
+    if (ledger && !ledger->volume().whole_domain)
+      ledger->surface().initialize(offline,
+                                   ledger->volume(),
+                                   [this](std::uint32_t i) {
+                                     return law_of_interface(i);
+                                   });
   }
 
   const InterfaceLaw *
@@ -256,8 +242,8 @@ namespace fracas::interfaces
     for (unsigned int k = core::n_interface_classes; k-- > 0;)
       if (laws[k])
         laws[k]->add_forces(input, force);
-    if (accounting && surface->active())
-      surface->accumulate(input.u);
+    if (ledger && ledger->surface().active())
+      ledger->surface().accumulate(input.u);
   }
 
   void
@@ -318,21 +304,21 @@ namespace fracas::interfaces
   double
   InterfaceSystem::stored_energy(const double *u) const
   {
-    double sum = 0;
-    for (const auto &l : laws)
-      if (l)
-        sum += l->stored_energy(u);
+    // The point laws' springs are in their work on the jump (the ledger's
+    // work on the cells): only the glue stores energy.
+    const auto &in  = data->interfaces;
+    const auto  k   = static_cast<unsigned>(core::InterfaceClass::glue);
+    double      sum = 0;
+    for (std::uint32_t i = in.begin[k]; i < in.begin[k + 1]; ++i)
+      if (in.owned[i] & 1)
+        sum += laws[k]->interface_stored_energy(i, u);
     return sum;
   }
 
   double
   InterfaceSystem::work_on_bulk() const
   {
-    double sum = 0;
-    for (const auto &l : laws)
-      if (l)
-        sum += l->work_on_bulk();
-    return sum;
+    return ledger ? ledger->work_on_bulk() : 0.0;
   }
 
   const std::string &
@@ -344,19 +330,30 @@ namespace fracas::interfaces
   }
 
   void
-  InterfaceSystem::check_declared_fields() const
+  InterfaceSystem::check_declared_fields(const MPI_Comm comm) const
   {
     for (unsigned int c = 0; c < core::n_interface_classes; ++c)
       if (laws[c])
         {
           const FieldSet declared = laws[c]->declared_fields();
           for (std::size_t f = 0; f < n_fields; ++f)
-            if (declared.provides(Field(f), accounting) &&
-                laws[c]->field(Field(f)) == nullptr)
-              throw std::logic_error(
-                "Interfaces: the law `" + law_name(core::InterfaceClass(c)) +
-                "' declares the field `" + field_name(Field(f)) +
-                "' but did not register it.");
+            {
+              const bool registered = laws[c]->field(Field(f)) != nullptr;
+              if (declared.provides(Field(f), ledger != nullptr) && !registered)
+                throw std::logic_error(
+                  "Interfaces: the law `" + law_name(core::InterfaceClass(c)) +
+                  "' declares the field `" + field_name(Field(f)) +
+                  "' but did not register it.");
+              // The outputs gather a field from every rank: it must exist
+              // on all of them or none (also where the rank has no point).
+              const unsigned int on = registered ? 1 : 0;
+              if (Utilities::MPI::min(on, comm) !=
+                  Utilities::MPI::max(on, comm))
+                throw std::logic_error(
+                  "Interfaces: the law `" + law_name(core::InterfaceClass(c)) +
+                  "' registers the field `" + field_name(Field(f)) +
+                  "' on some ranks only.");
+            }
         }
   }
 
@@ -371,7 +368,8 @@ namespace fracas::interfaces
             archive, core::class_name(static_cast<core::InterfaceClass>(c)));
           laws[c]->serialize_state(archive);
         }
-    surface->serialize_state(archive);
+    if (ledger)
+      ledger->serialize_state(archive);
   }
 
   std::size_t
@@ -382,17 +380,6 @@ namespace fracas::interfaces
       if (l)
         sum += l->streamed_bytes();
     return sum;
-  }
-
-  std::vector<EnergyTerm>
-  InterfaceSystem::energy_terms() const
-  {
-    std::vector<EnergyTerm> terms;
-    for (const auto &l : laws)
-      if (l)
-        for (const auto &t : l->energy_terms())
-          terms.push_back(t);
-    return terms;
   }
 
   void
@@ -431,101 +418,5 @@ namespace fracas::interfaces
         << name(laws[0], fault_name) << "), " << totals[1] << " breakable ("
         << name(laws[1], breakable_name) << "), " << totals[2] << " glue ("
         << glue_name << ")\n";
-  }
-
-  // --- SurfaceWork (the energy budget's work through S_0) ---------------
-
-  void
-  SurfaceWork::initialize(const core::OfflineData  &offline,
-                          const core::EnergyVolume &volume,
-                          const LawOf              &law_of)
-  {
-    data = &offline;
-    entries.clear();
-    const core::Interfaces &in = offline.interfaces;
-    for (std::size_t k = 0; k < in.energy_surface.size(); ++k)
-      {
-        const std::uint32_t i    = in.energy_surface[k];
-        const bool          plus = volume.plus_inside[k];
-        const std::uint32_t cell = plus ? in.cell_plus[i] : in.cell_minus[i];
-        if (cell >= offline.cells.n_owned)
-          continue;
-        Entry e;
-        e.interface               = i;
-        e.law                     = law_of(i);
-        e.sign                    = plus ? -1 : 1;
-        const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
-        e.dof_a    = 6 * std::size_t(cell) + 2 * nodes[plus ? 2 : 0];
-        e.dof_b    = 6 * std::size_t(cell) + 2 * nodes[plus ? 3 : 1];
-        e.n_points = e.law->traction_points(i, e.s, e.weight);
-        entries.push_back(e);
-      }
-    previous.assign(4 * 2 * entries.size(), 0.0);
-    work    = 0;
-    started = false;
-  }
-
-  void
-  SurfaceWork::inside_point(const Entry       &e,
-                            const unsigned int q,
-                            const double      *u,
-                            double             out[2]) const
-  {
-    const double s = e.s[q];
-    out[0]         = (1 - s) * u[e.dof_a] + s * u[e.dof_b];
-    out[1]         = (1 - s) * u[e.dof_a + 1] + s * u[e.dof_b + 1];
-  }
-
-  void
-  SurfaceWork::accumulate(const double *u)
-  {
-    for (std::size_t k = 0; k < entries.size(); ++k)
-      {
-        const Entry &e = entries[k];
-        for (unsigned int q = 0; q < e.n_points; ++q)
-          {
-            double t[2], x[2];
-            e.law->traction_change(e.interface, q, u, t);
-            inside_point(e, q, u, x);
-            // On the inside cell: the plus side's traction on minus, or its
-            // opposite.
-            t[0] *= e.sign;
-            t[1] *= e.sign;
-            work +=
-              e.weight[q] *
-              core::leapfrog_work(
-                &previous[4 * (2 * k + q)], t[0], t[1], x[0], x[1], started);
-          }
-      }
-    started = true;
-  }
-
-  double
-  SurfaceWork::initial_traction_work(
-    const double                   *u,
-    const core::InitialStressField &sigma0) const
-  {
-    const double *coordinates = data->cells.coordinates.data();
-    double        sum         = 0;
-    for (const Entry &e : entries)
-      {
-        const double nx = e.sign * data->interfaces.normal[2 * e.interface],
-                     ny = e.sign * data->interfaces.normal[2 * e.interface + 1];
-        auto t = core::InitialStressField::traction(sigma0.reference(), nx, ny);
-        for (unsigned int q = 0; q < e.n_points; ++q)
-          {
-            double x[2];
-            if (!sigma0.uniform())
-              {
-                inside_point(e, q, coordinates, x);
-                t = core::InitialStressField::traction(sigma0.at(x[0], x[1]),
-                                                       nx,
-                                                       ny);
-              }
-            inside_point(e, q, u, x);
-            sum += e.weight[q] * (t[0] * x[0] + t[1] * x[1]);
-          }
-      }
-    return sum;
   }
 } // namespace fracas::interfaces

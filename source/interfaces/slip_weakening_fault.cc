@@ -117,36 +117,6 @@ namespace fracas::interfaces
                (8 + 5 * 8 + sizeof(laws::FaultPointState) + 4 * 8 + 2 * 7 * 8);
     }
 
-    std::vector<EnergyTerm>
-    energy_terms() const override
-    {
-      if (!accounting)
-        return {};
-      return {{"fault_work", reported_integral(frame.dissipated)},
-              {"fault_frictional_work", reported_integral(friction_work)},
-              {"fault_heat", reported_integral(heat)}};
-    }
-
-    void
-    set_accounting(const bool on) override
-    {
-      PointLaw::set_accounting(on);
-      const std::size_t n = on ? points->n() : 0;
-      for (auto *v : {&friction_work,
-                      &heat,
-                      &normal_slip_integral,
-                      &normal_weakening_integral})
-        v->assign(n, 0.0);
-      if (on)
-        {
-          add_field(Field::frictional_work, &friction_work);
-          add_field(Field::heat, &heat);
-          add_field(Field::normal_slip_integral, &normal_slip_integral);
-          add_field(Field::normal_weakening_integral,
-                    &normal_weakening_integral);
-        }
-    }
-
     void
     declare_law_fields(FieldSet &set) const
     {
@@ -263,7 +233,8 @@ namespace fracas::interfaces
                 const double      trial_normal,
                 const double      trial_shear,
                 const double,
-                const double tangential_jump)
+                const double           tangential_jump,
+                energy::WorkIncrement &work)
     {
       const laws::SlipWeakening friction{friction_s[p],
                                          friction_d[p],
@@ -274,7 +245,7 @@ namespace fracas::interfaces
       states[p].plastic_slip = tangential_jump;
       states[p].slip_path    = split_states[p].slip_path;
       if constexpr (energy)
-        account(p, t);
+        account(p, t, work);
       record(p, t);
       return {t.normal, t.shear};
     }
@@ -295,11 +266,7 @@ namespace fracas::interfaces
              {"slip_path", &slip_path},
              {"previous_slip", &previous_slip},
              {"time_peak", &time_peak},
-             {"time_rate", &time_rate},
-             {"friction_work", &friction_work},
-             {"heat", &heat},
-             {"normal_slip_integral", &normal_slip_integral},
-             {"normal_weakening_integral", &normal_weakening_integral}})
+             {"time_rate", &time_rate}})
         archive.io_fixed(name, *values);
     }
 
@@ -315,8 +282,9 @@ namespace fracas::interfaces
     PointTraction
     point(const std::size_t p,
           const std::size_t,
-          const double opening,
-          const double tangential_jump)
+          const double           opening,
+          const double           tangential_jump,
+          energy::WorkIncrement &work)
     {
       const laws::SlipWeakening friction{friction_s[p],
                                          friction_d[p],
@@ -331,7 +299,7 @@ namespace fracas::interfaces
                                    tangential_jump,
                                    states[p]);
       if constexpr (energy)
-        account(p, t);
+        account(p, t, work);
       record(p, t);
       return {t.normal, t.shear};
     }
@@ -339,9 +307,12 @@ namespace fracas::interfaces
   private:
     /// The frictional work, the heat f_d |sigma_n| ds and the kinematic
     /// integrals int |sigma_n| ds and int |sigma_n| min(s, D_c) ds over the
-    /// slip path (trapezoidal), before record() updates the point's values.
+    /// slip path (trapezoidal) of this evaluation, before record() updates
+    /// the point's values.
     void
-    account(const std::size_t p, const laws::FaultTraction &t)
+    account(const std::size_t          p,
+            const laws::FaultTraction &t,
+            energy::WorkIncrement     &work) const
     {
       const double path      = states[p].slip_path;
       const double increment = path - slip_path[p];
@@ -349,11 +320,11 @@ namespace fracas::interfaces
         return;
       const double a = std::abs(frame.normal[p]), b = std::abs(t.normal);
       const double dc = critical_slip[p];
-      friction_work[p] +=
+      work.friction =
         0.5 * (std::abs(frame.shear[p]) + std::abs(t.shear)) * increment;
-      heat[p] += 0.5 * friction_d[p] * (a + b) * increment;
-      normal_slip_integral[p] += 0.5 * (a + b) * increment;
-      normal_weakening_integral[p] +=
+      work.heat        = 0.5 * friction_d[p] * (a + b) * increment;
+      work.normal_slip = 0.5 * (a + b) * increment;
+      work.normal_weakening =
         0.5 * (a * std::min(slip_path[p], dc) + b * std::min(path, dc)) *
         increment;
     }
@@ -400,10 +371,7 @@ namespace fracas::interfaces
     std::vector<double> slip, slip_rate, slip_path, previous_slip;
     // Per point, once (NaN until reached):
     std::vector<double> time_peak, time_rate;
-    // Per point, with energy accounting only:
-    std::vector<double> friction_work, heat, normal_slip_integral,
-      normal_weakening_integral;
-    double previous_time = 0, current_time = 0, rate_dt = 0;
+    double              previous_time = 0, current_time = 0, rate_dt = 0;
   };
 
   FRACAS_REGISTER_FAULT_LAW(

@@ -2,6 +2,7 @@
 
 #include <fracas/core/elastic_operator.h>
 #include <fracas/core/time_integrator.h>
+#include <fracas/energy/ledger.h>
 #include <fracas/interfaces/interface_system.h>
 #include <fracas/postprocess/postprocessor.h>
 
@@ -74,7 +75,7 @@ namespace fracas::postprocess
       statistics.add("interface_work", fault);
       statistics.add("energy_balance_residual", residual / scale);
       // The interface laws' own terms, by name (dissipated by mechanism).
-      for (const auto &term : view.interfaces().energy_terms())
+      for (const auto &term : view.ledger()->named_terms())
         statistics.add(term.name, sum(term.value));
       statistics.add("max_speed", max_speed(view));
       std::ostringstream line;

@@ -8,6 +8,7 @@
 #include <fracas/core/constant_strain.h>
 #include <fracas/core/elastic_operator.h>
 #include <fracas/core/time_integrator.h>
+#include <fracas/energy/ledger.h>
 #include <fracas/interfaces/interface_system.h>
 #include <fracas/postprocess/postprocessor.h>
 
@@ -342,12 +343,18 @@ namespace fracas::postprocess
       const auto &s0 = view.initial_stress().reference();
       if (!view.energy_volume().whole_domain)
         {
-          const auto &surface = view.interfaces().surface_work();
-          t[ER]               = -surface.change_work();
+          const energy::Ledger &ledger  = *view.ledger();
+          const auto           &surface = ledger.surface();
+          t[ER]                         = -surface.change_work();
           for (const auto c :
                {core::InterfaceClass::fault, core::InterfaceClass::breakable})
             if (const auto *law = view.interfaces().law(c))
-              t[ER] -= law->surface_work();
+              {
+                using interfaces::Field;
+                t[ER] -= ledger.points(c).surface_work(
+                  *law->field(Field::initial_normal_traction),
+                  *law->field(Field::initial_shear_traction));
+              }
           t[ES0] =
             -surface.initial_traction_work(u.data(), view.initial_stress());
           return;
@@ -389,6 +396,7 @@ namespace fracas::postprocess
       const auto &s0     = view.initial_stress().reference();
       const auto *law    = view.interfaces().law(core::InterfaceClass::glue);
       const auto  k      = static_cast<unsigned>(core::InterfaceClass::glue);
+      const auto &dashpot_work = view.ledger()->glue().work;
       for (std::uint32_t i = in.begin[k]; i < in.begin[k + 1]; ++i)
         if ((in.owned[i] & 1) && inside[in.cell_minus[i]] &&
             inside[in.cell_plus[i]])
@@ -422,7 +430,8 @@ namespace fracas::postprocess
               }
             t[E_springs] +=
               law->interface_stored_energy(i, u.data()) + initial_work;
-            t[E_dashpot] += law->dashpot_dissipation(i);
+            if (!dashpot_work.empty())
+              t[E_dashpot] += dashpot_work[i - in.begin[k]];
           }
     }
 

@@ -1,6 +1,7 @@
 #ifndef fracas_interfaces_glue_dashpot_h
 #define fracas_interfaces_glue_dashpot_h
 
+#include <fracas/energy/ledger.h>
 #include <fracas/interfaces/interface_law.h>
 
 #include <array>
@@ -48,7 +49,13 @@ namespace fracas::interfaces
       zn           = z[0];
       zt           = z[1];
       previous_jump.assign(active() ? 4 * std::size_t(batch.size()) : 0, 0.0);
-      started = false;
+      started  = false;
+      accounts = nullptr;
+      if (s.ledger && active())
+        {
+          accounts = &s.ledger->glue();
+          accounts->initialize(batch.size());
+        }
     }
 
     bool
@@ -63,17 +70,6 @@ namespace fracas::interfaces
       base::StateArchive::Scope scope(archive, "dashpot");
       archive.io("started", started);
       archive.io_fixed("previous_jump", previous_jump);
-      archive.io_fixed("rate", rate);
-      archive.io_fixed("work", work);
-    }
-
-    void
-    set_accounting(const bool on)
-    {
-      accounting          = on && active();
-      const std::size_t n = accounting ? batch.size() : 0;
-      rate.assign(4 * n, 0.0);
-      work.assign(n, 0.0);
     }
 
     /// 1 / dt of this step's relative velocities (0 on the first step,
@@ -119,15 +115,16 @@ namespace fracas::interfaces
       apply(nodes, f, fm, fp);
       if constexpr (account)
         {
-          double before[4];
-          nodal_forces(i, &rate[4 * b], before);
+          double *rate = &accounts->rate[4 * b];
+          double  before[4];
+          nodal_forces(i, rate, before);
           double sum = 0;
           for (unsigned int k = 0; k < 4; ++k)
             {
               sum += (before[k] + f[k]) * r[k];
-              rate[4 * b + k] = r[k];
+              rate[k] = r[k];
             }
-          work[b] += 0.5 * dt * sum;
+          accounts->work[b] += 0.5 * dt * sum;
         }
     }
 
@@ -138,7 +135,7 @@ namespace fracas::interfaces
     {
       if (!active())
         return;
-      if (accounting)
+      if (accounts)
         add_batch_forces<true>(input, force);
       else
         add_batch_forces<false>(input, force);
@@ -148,7 +145,7 @@ namespace fracas::interfaces
     bool
     accounting_on() const
     {
-      return accounting;
+      return accounts != nullptr;
     }
 
     /// The dashpot on velocities vm, vp (6 per cell): for the probed damping
@@ -177,13 +174,13 @@ namespace fracas::interfaces
     void
     add_traction(const std::uint32_t i, const unsigned int q, double t[2]) const
     {
-      if (!accounting)
+      if (!accounts)
         return;
-      const std::size_t b = i - batch.begin;
-      const double      s = quadrature.s[q];
-      double            r[2], tq[2];
+      const double *rate = &accounts->rate[4 * std::size_t(i - batch.begin)];
+      const double  s    = quadrature.s[q];
+      double        r[2], tq[2];
       for (unsigned int d = 0; d < 2; ++d)
-        r[d] = (1 - s) * rate[4 * b + d] + s * rate[4 * b + 2 + d];
+        r[d] = (1 - s) * rate[d] + s * rate[2 + d];
       dashpot_traction(zn,
                        zt,
                        data->interfaces.normal[2 * std::size_t(i)],
@@ -192,24 +189,6 @@ namespace fracas::interfaces
                        tq);
       t[0] += tq[0];
       t[1] += tq[1];
-    }
-
-    /// Dissipated by interface i so far (accounting) [J/m].
-    double
-    dissipation(const std::uint32_t i) const
-    {
-      return accounting ? work[i - batch.begin] : 0.0;
-    }
-
-    /// Dissipated by the interfaces whose minus cell is owned here [J/m].
-    double
-    owned_dissipation() const
-    {
-      double sum = 0;
-      for (std::size_t b = 0; b < work.size(); ++b)
-        if (data->interfaces.owned[batch.begin + b] & 1)
-          sum += work[b];
-      return sum;
     }
 
   private:
@@ -266,11 +245,11 @@ namespace fracas::interfaces
     Batch                    batch;
     core::EdgeQuadrature     quadrature;
     double                   zn = 0, zt = 0; ///< [Pa s/m]
-    bool                     started = false, accounting = false;
+    bool                     started = false;
     std::vector<double> previous_jump; ///< [u] at the node pairs, 4 per edge
-    // With accounting only:
-    std::vector<double> rate; ///< [v] at the node pairs of the last step
-    std::vector<double> work; ///< dissipated per interface [J/m]
+    /// With accounting only: [v] at the node pairs of the last step and the
+    /// dissipation per interface (the ledger's).
+    energy::GlueLedger *accounts = nullptr;
   };
 } // namespace fracas::interfaces
 

@@ -5,10 +5,10 @@
 #include <fracas/base/state_archive.h>
 #include <fracas/core/couplings.h>
 #include <fracas/core/edge_quadrature.h>
-#include <fracas/core/energy_volume.h>
 #include <fracas/core/initial_stress_field.h>
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
+#include <fracas/energy/surface_work.h>
 #include <fracas/interfaces/fields.h>
 
 #include <array>
@@ -21,6 +21,11 @@
 namespace dealii
 {
   class ParameterHandler;
+}
+
+namespace fracas::energy
+{
+  class Ledger;
 }
 
 namespace fracas::interfaces
@@ -53,6 +58,9 @@ namespace fracas::interfaces
     /// / 2 on the relative velocity (doc/numerical-damping.md, "Interface
     /// damping") [-].
     double dashpot_fraction = 0;
+    /// The energy accounts the law writes (nullptr: accounting off, nothing
+    /// is summed).
+    energy::Ledger *ledger = nullptr;
   };
 
   /// k = factor * E / h of every interface of the batch [Pa/m] (the penalty
@@ -78,13 +86,6 @@ namespace fracas::interfaces
 
   using core::ForceInput;
 
-  /// An energy a law accounts, summed over this rank's points [J/m].
-  struct EnergyTerm
-  {
-    std::string name;
-    double      value = 0;
-  };
-
   /**
    * An interface law: the traction between the two cells of every interface
    * of its batch, as forces on the cells' nodes. One virtual call per batch
@@ -96,7 +97,7 @@ namespace fracas::interfaces
    * solution is the change from the initial state, so a law that needs the
    * total traction adds sigma0 . n itself and applies only the change.
    */
-  class InterfaceLaw : public Plugin
+  class InterfaceLaw : public Plugin, public energy::Tractions
   {
   public:
     virtual void
@@ -129,41 +130,6 @@ namespace fracas::interfaces
       return false;
     }
 
-    /// Accumulate the energy terms (else they cost nothing). Called before
-    /// the first add_forces().
-    virtual void
-    set_accounting(const bool on)
-    {
-      accounting = on;
-    }
-
-    /**
-     * The energy stored in the interfaces of the batch whose minus cell is
-     * owned here (so that the sum over ranks counts each once) [J/m].
-     */
-    virtual double
-    stored_energy(const double *u) const = 0;
-
-    /**
-     * Work done on the cells by forces that do not derive from a stored
-     * energy (friction, cohesion), summed over the steps with the leapfrog
-     * energy identity, each point once over the ranks [J/m]. 0 for elastic
-     * laws; needs accounting.
-     */
-    virtual double
-    work_on_bulk() const
-    {
-      return 0;
-    }
-
-    /// The named energies of the law (dissipated by mechanism), with
-    /// accounting on, each point once over the ranks [J/m].
-    virtual std::vector<EnergyTerm>
-    energy_terms() const
-    {
-      return {};
-    }
-
     /**
      * For a Gershgorin bound of omega_max^2: adds, for every dof (6 per
      * cell), sum_j |K_ij| / sqrt(m_i m_j) of the law's (initial) stiffness;
@@ -186,18 +152,6 @@ namespace fracas::interfaces
     }
 
     /**
-     * The energy the dashpot of interface i dissipated so far (glue laws
-     * with accounting; the point laws keep theirs per point, field
-     * "dashpot_work") [J/m].
-     */
-    virtual double
-    dashpot_dissipation(const std::uint32_t i) const
-    {
-      (void)i;
-      return 0;
-    }
-
-    /**
      * Bytes that add_forces() reads or writes per step in the law's own
      * arrays (an estimate from their sizes; the cells' u and f that it
      * touches are counted with the cells, assumed in cache by the Morton
@@ -210,23 +164,14 @@ namespace fracas::interfaces
     }
 
     /**
-     * The change of traction (x, y) that the plus side exerts on the minus
-     * side at integration point q of interface i [Pa] (not per step: for
-     * output and budgets).
-     */
-    virtual void
-    traction_change(std::uint32_t i,
-                    unsigned int  q,
-                    const double *u,
-                    double        t[2]) const = 0;
-
-    /**
      * The points of interface i at which traction_change() is defined: their
      * number, positions s from end a and the length each stands for [m]
      * (the class's edge quadrature; not for vertex points).
      */
-    virtual unsigned int
-    traction_points(const std::uint32_t i, double s[2], double weight[2]) const
+    unsigned int
+    traction_points(const std::uint32_t i,
+                    double              s[2],
+                    double              weight[2]) const override
     {
       const double length = setup.data->interfaces.length[i];
       for (unsigned int q = 0; q < setup.quadrature.n; ++q)
@@ -235,22 +180,6 @@ namespace fracas::interfaces
           weight[q] = setup.quadrature.w[q] * length;
         }
       return setup.quadrature.n;
-    }
-
-    /// The budget's volume V_0 (after initialize()); laws whose points can
-    /// sit on S_0 itself account the work through it there.
-    virtual void
-    set_energy_volume(const core::EnergyVolume &volume)
-    {
-      (void)volume;
-    }
-
-    /// Work done on V_0 by this law's forces at its points on S_0 so far
-    /// (with accounting; this rank) [J/m].
-    virtual double
-    surface_work() const
-    {
-      return 0;
     }
 
     /**
@@ -286,7 +215,6 @@ namespace fracas::interfaces
 
   protected:
     Setup setup;
-    bool  accounting = false;
   };
 
   /// The law of the intact interfaces that never break (class glue).

@@ -9,8 +9,8 @@
 #include <fracas/core/couplings.h>
 #include <fracas/core/edge_quadrature.h>
 #include <fracas/core/offline_data.h>
+#include <fracas/energy/ledger.h>
 #include <fracas/interfaces/interface_law.h>
-#include <fracas/interfaces/surface_work.h>
 
 #include <array>
 #include <memory>
@@ -27,7 +27,7 @@ namespace fracas::interfaces
    * region indicator is positive take the breakable law if one is chosen,
    * the others the glue coupling. The system owns one law per class (each a
    * contiguous batch), the point geometry of the point laws, and sums their
-   * forces, stiffness bounds and energy terms.
+   * forces and stiffness bounds.
    */
   class InterfaceSystem : public core::Couplings
   {
@@ -44,27 +44,17 @@ namespace fracas::interfaces
     core::InterfaceClass
     classify(bool on_fault, double x, double y) const;
 
-    /// Adds the point geometry of the point laws to @p data and initializes
-    /// every law.
+    /**
+     * Adds the point geometry of the point laws to @p data and initializes
+     * every law. With a @p ledger (energy accounting), the laws write their
+     * energy accounts into it and, with an S_0, the work through S_0 is
+     * summed every step; without, nothing is summed.
+     */
     void
     initialize(core::OfflineData              &data,
                const core::Material           &material,
-               const core::InitialStressField &initial_stress);
-
-    /// Sum the energy terms (else they cost nothing).
-    void
-    set_accounting(bool on);
-
-    /// The budget's volume V_0: with accounting and an S_0, the work through
-    /// S_0 is summed every step (surface_work()).
-    void
-    set_energy_volume(const core::EnergyVolume &volume);
-
-    const SurfaceWork &
-    surface_work() const
-    {
-      return *surface;
-    }
+               const core::InitialStressField &initial_stress,
+               energy::Ledger                 *ledger);
 
     /// The law of interface i (by its class).
     const InterfaceLaw *
@@ -96,21 +86,18 @@ namespace fracas::interfaces
                                 const std::vector<double> &mass,
                                 std::vector<double> &row_sums) const override;
 
-    /// Every law's running state and the accounting's (checkpoints).
+    /// Every law's running state and the ledger's (checkpoints).
     void
     serialize_state(base::StateArchive &archive);
 
-    /// The laws' stored energy, work on the cells, streamed bytes.
+    /// The glue springs' stored energy (each interface once over the
+    /// ranks), the work on the cells (the ledger's), streamed bytes.
     double
     stored_energy(const double *u) const override;
     double
     work_on_bulk() const override;
     std::size_t
     streamed_bytes() const override;
-
-    /// Every law's named energy terms (this rank's share) [J/m].
-    std::vector<EnergyTerm>
-    energy_terms() const;
 
     /// The law of a class, or nullptr if the class has none (glue always has
     /// one).
@@ -125,9 +112,10 @@ namespace fracas::interfaces
     law_name(core::InterfaceClass c) const;
 
     /// Fails (std::logic_error, a law's defect) when a law has not
-    /// registered a field it declares (after set_accounting()).
+    /// registered a field it declares, or registers a field on some ranks
+    /// only (after initialize()).
     void
-    check_declared_fields() const;
+    check_declared_fields(MPI_Comm communicator) const;
 
     /// Whether the scene selects a law for the class (known once the
     /// parameters are read).
@@ -155,10 +143,8 @@ namespace fracas::interfaces
     Constants            constants;
     std::unique_ptr<dealii::FunctionParser<2>>                           region;
     std::array<std::unique_ptr<InterfaceLaw>, core::n_interface_classes> laws;
-    const core::OfflineData *data       = nullptr;
-    bool                     accounting = false;
-    /// Mutable state of the accounting, as the laws' (held by pointer).
-    std::unique_ptr<SurfaceWork> surface = std::make_unique<SurfaceWork>();
+    const core::OfflineData *data   = nullptr;
+    energy::Ledger          *ledger = nullptr; ///< nullptr: no accounting
   };
 } // namespace fracas::interfaces
 

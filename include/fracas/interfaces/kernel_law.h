@@ -69,40 +69,12 @@ namespace fracas::interfaces
     }
 
     void
-    set_accounting(const bool on) override
-    {
-      GlueLaw::set_accounting(on);
-      dashpot.set_accounting(on);
-    }
-
-    void
     add_damping_row_sums(const std::vector<double> &mass,
                          std::vector<double>       &row_sums) const override
     {
       if (dashpot.active())
         add_probed_row_sums(
           *setup.data, setup.batch, mass, row_sums, dashpot.kernel());
-    }
-
-    double
-    dashpot_dissipation(const std::uint32_t i) const override
-    {
-      return dashpot.dissipation(i);
-    }
-
-    /// The dashpots' work on the cells (minus what they dissipated).
-    double
-    work_on_bulk() const override
-    {
-      return -dashpot.owned_dissipation();
-    }
-
-    std::vector<EnergyTerm>
-    energy_terms() const override
-    {
-      if (!accounting || !dashpot.active())
-        return {};
-      return {{"glue_dashpot", dashpot.owned_dissipation()}};
     }
 
     void
@@ -112,18 +84,6 @@ namespace fracas::interfaces
       // Probed with unit displacements: the stresses come from them.
       add_probed_row_sums(
         *setup.data, setup.batch, mass, row_sums, derived().kernel(nullptr));
-    }
-
-    /// The springs' energy, each interface once over the ranks.
-    double
-    stored_energy(const double *u) const override
-    {
-      const std::uint8_t *owned  = setup.data->interfaces.owned.data();
-      double              energy = 0;
-      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
-        if (owned[i] & 1)
-          energy += interface_stored_energy(i, u);
-      return energy;
     }
 
     std::size_t

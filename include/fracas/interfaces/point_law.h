@@ -1,7 +1,7 @@
 #ifndef fracas_interfaces_point_law_h
 #define fracas_interfaces_point_law_h
 
-#include <fracas/core/leapfrog_work.h>
+#include <fracas/energy/ledger.h>
 #include <fracas/interfaces/interface_law.h>
 
 #include <algorithm>
@@ -16,102 +16,56 @@
 namespace fracas::interfaces
 {
   /// The total tractions on the minus side that a point function returns,
-  /// in the edge frame, tension positive [Pa].
+  /// in the edge frame, tension positive, and the part of them that is the
+  /// interface dashpot's (for its energy account) [Pa].
   struct PointTraction
   {
-    double normal = 0;
-    double shear  = 0;
+    double normal         = 0;
+    double shear          = 0;
+    double dashpot_normal = 0;
+    double dashpot_shear  = 0;
   };
 
   /**
    * What the point loop keeps per point of a batch (structure of arrays):
-   * the initial tractions, the tractions of the last evaluation, and, with
-   * energy accounting only, the previous jump and traction (x, y) for the
-   * leapfrog energy identity and the work of the total traction on the
-   * jump, W = sum 1/2 (T_n + T_n+1) . (j_n+1 - j_n) [J/m^2].
+   * the initial tractions and the tractions of the last evaluation, and
+   * whether the loop has run (the energy accounts are the ledger's,
+   * energy::PointLedger).
    */
   struct PointFrame
   {
-    std::vector<double>       sigma_n0, tau0; ///< initial tractions [Pa]
-    std::vector<double>       normal, shear;  ///< last total tractions [Pa]
-    std::vector<std::uint8_t> reported; ///< 1: the minus cell is owned here
-    // With accounting only:
-    std::vector<double> previous_jump, previous_traction; ///< 2 per point
-    std::vector<double> dissipated; ///< W per point [J/m^2]
-    double work_on_bulk = 0; ///< work of the traction change on the cells [J/m]
-    bool   started      = false;
-    // Vertex points on the energy budget's S_0 (the fault crossing it), with
-    // accounting only: per node copy its slot (or no_slot), per slot the
-    // previous force change and displacement (x, y each), and the work of
-    // those changes (fault traction and the tie) on the copies inside V_0.
-    static constexpr std::uint32_t no_slot = 0xffffffffu;
-    std::vector<std::uint32_t>     surface_slot;
-    std::vector<double>            surface_previous;
-    /// Per point: the share of its length inside V_0 (1, 0, or between for
-    /// a vertex on S_0); the vertices on S_0.
-    std::vector<double>        volume_share;
-    std::vector<std::uint32_t> surface_points;
-    double                     surface_work    = 0;
-    bool                       surface_started = false;
+    std::vector<double> sigma_n0, tau0; ///< initial tractions [Pa]
+    std::vector<double> normal, shear;  ///< last total tractions [Pa]
+    bool                started = false;
   };
 
-  /// The work of the force change g on an inside copy at displacement u
-  /// (leapfrog identity, as account_point_work).
+  /// The ledger's account of one evaluation of point p (see
+  /// energy::PointLedger::account).
   inline void
-  account_surface_copy(PointFrame         &frame,
-                       const std::uint32_t slot,
-                       const double        gx,
-                       const double        gy,
-                       const double        ux,
-                       const double        uy)
+  account(energy::PointLedger         &ledger,
+          const PointFrame            &frame,
+          const std::size_t            p,
+          const energy::WorkIncrement &increment,
+          const double                 w,
+          const double                 nx,
+          const double                 ny,
+          const double                 jx,
+          const double                 jy,
+          const PointTraction         &t)
   {
-    frame.surface_work +=
-      core::leapfrog_work(&frame.surface_previous[4 * std::size_t(slot)],
-                          gx,
-                          gy,
-                          ux,
-                          uy,
-                          frame.surface_started);
-  }
-
-  /**
-   * The leapfrog energy identity at point p (weight w, normal n): the work of
-   * the total traction T on the jump j since the last evaluation, added to
-   * W_p, and the work of the change T - T0 on the cells (points whose minus
-   * cell is owned here).
-   */
-  inline void
-  account_point_work(PointFrame          &frame,
-                     const std::size_t    p,
-                     const double         w,
-                     const double         nx,
-                     const double         ny,
-                     const double         jx,
-                     const double         jy,
-                     const PointTraction &t)
-  {
-    const double tx = ny, ty = -nx;
-    const double Tx = t.normal * nx + t.shear * tx,
-                 Ty = t.normal * ny + t.shear * ty;
-    if (frame.started)
-      {
-        const double djx = jx - frame.previous_jump[2 * p],
-                     djy = jy - frame.previous_jump[2 * p + 1];
-        const double *T  = &frame.previous_traction[2 * p];
-        frame.dissipated[p] += 0.5 * ((T[0] + Tx) * djx + (T[1] + Ty) * djy);
-        if (frame.reported[p])
-          {
-            const double t0x = frame.sigma_n0[p] * nx + frame.tau0[p] * tx,
-                         t0y = frame.sigma_n0[p] * ny + frame.tau0[p] * ty;
-            frame.work_on_bulk -=
-              0.5 * w *
-              ((T[0] - t0x + Tx - t0x) * djx + (T[1] - t0y + Ty - t0y) * djy);
-          }
-      }
-    frame.previous_jump[2 * p]         = jx;
-    frame.previous_jump[2 * p + 1]     = jy;
-    frame.previous_traction[2 * p]     = Tx;
-    frame.previous_traction[2 * p + 1] = Ty;
+    ledger.account(p,
+                   increment,
+                   {w,
+                    nx,
+                    ny,
+                    jx,
+                    jy,
+                    t.normal,
+                    t.shear,
+                    t.dashpot_normal,
+                    t.dashpot_shear,
+                    frame.sigma_n0[p],
+                    frame.tau0[p]});
   }
 
   /**
@@ -121,9 +75,8 @@ namespace fracas::interfaces
    * law.point<energy>(p, b, opening, slip) (inlined: no virtual call per
    * point), (p the point, b the interface within the batch), applies the change
    * of traction T - T0 to both cells' nodes with the edge's shape functions,
-   * and, if @p energy, accumulates the work by the leapfrog energy identity
-   * (each point's W; the work on the cells over the points whose minus cell is
-   * owned here).
+   * and, if @p energy, adds the point function's typed work increments and
+   * the leapfrog energy identity's works to @p ledger.
    */
   template <bool energy, typename Law>
   inline void
@@ -133,7 +86,8 @@ namespace fracas::interfaces
                  PointFrame                &frame,
                  const double              *u,
                  double                    *force,
-                 Law                       &law)
+                 Law                       &law,
+                 energy::PointLedger       *ledger)
   {
     const core::Interfaces &in = data.interfaces;
     const unsigned int      nq = points.n_per_interface;
@@ -153,12 +107,13 @@ namespace fracas::interfaces
                                        u[m + 2 * nodes[1] + 1]};
         for (unsigned int q = 0; q < nq; ++q)
           {
-            const std::size_t p   = b * nq + q;
-            const double      s   = points.s[q];
-            const double      jx  = (1 - s) * ja[0] + s * jb[0],
-                         jy       = (1 - s) * ja[1] + s * jb[1];
-            const PointTraction t = law.template point<energy>(
-              p, b, jx * nx + jy * ny, jx * tx + jy * ty);
+            const std::size_t p  = b * nq + q;
+            const double      s  = points.s[q];
+            const double      jx = (1 - s) * ja[0] + s * jb[0],
+                         jy      = (1 - s) * ja[1] + s * jb[1];
+            energy::WorkIncrement increment;
+            const PointTraction   t = law.template point<energy>(
+              p, b, jx * nx + jy * ny, jx * tx + jy * ty, increment);
             // The change of traction, on the minus side, in x, y.
             const double dn = t.normal - frame.sigma_n0[p],
                          dt = t.shear - frame.tau0[p];
@@ -166,7 +121,7 @@ namespace fracas::interfaces
             const double fx = w * (dn * nx + dt * tx),
                          fy = w * (dn * ny + dt * ty);
             if constexpr (energy)
-              account_point_work(frame, p, w, nx, ny, jx, jy, t);
+              account(*ledger, frame, p, increment, w, nx, ny, jx, jy, t);
             frame.normal[p] = t.normal;
             frame.shear[p]  = t.shear;
             force[m + 2 * nodes[0]] += (1 - s) * fx;
@@ -180,6 +135,8 @@ namespace fracas::interfaces
           }
       }
     frame.started = true;
+    if constexpr (energy)
+      ledger->finish_evaluation();
   }
 
   /**
@@ -204,7 +161,8 @@ namespace fracas::interfaces
                       PointFrame                &frame,
                       const core::ForceInput    &input,
                       double                    *force,
-                      Law                       &law)
+                      Law                       &law,
+                      energy::PointLedger       *ledger)
   {
     const double *u = input.u, *v = input.v, *inverse_mass = input.inverse_mass;
     const double  dt = input.dt;
@@ -245,14 +203,15 @@ namespace fracas::interfaces
         const double trial_t =
           frame.tau0[p] +
           z * (dv[0] * tx + dv[1] * ty + dt * (da[0] * tx + da[1] * ty));
-        const PointTraction t =
-          law.template split_point<energy>(p, trial_n, trial_t, opening, slip);
+        energy::WorkIncrement increment;
+        const PointTraction   t = law.template split_point<energy>(
+          p, trial_n, trial_t, opening, slip, increment);
         const double dn       = t.normal - frame.sigma_n0[p],
                      dtau     = t.shear - frame.tau0[p];
         const double fault[2] = {w * (dn * nx + dtau * tx),
                                  w * (dn * ny + dtau * ty)};
         if constexpr (energy)
-          account_point_work(frame, p, w, nx, ny, du[0], du[1], t);
+          account(*ledger, frame, p, increment, w, nx, ny, du[0], du[1], t);
         frame.normal[p] = t.normal;
         frame.shear[p]  = t.shear;
         // The minus side is pulled by +fault, the plus side by -fault.
@@ -273,19 +232,18 @@ namespace fracas::interfaces
             force[k]                     = m * acceleration[side][0];
             force[k + 1]                 = m * acceleration[side][1];
             if constexpr (energy)
-              if (!frame.surface_slot.empty() &&
-                  frame.surface_slot[c] != PointFrame::no_slot)
-                account_surface_copy(frame,
-                                     frame.surface_slot[c],
-                                     force[k] - before[0],
-                                     force[k + 1] - before[1],
-                                     u[k],
-                                     u[k + 1]);
+              if (const std::uint32_t slot = ledger->surface_slot(c);
+                  slot != energy::PointLedger::no_slot)
+                ledger->account_surface_copy(slot,
+                                             force[k] - before[0],
+                                             force[k + 1] - before[1],
+                                             u[k],
+                                             u[k + 1]);
           }
       }
     frame.started = true;
     if constexpr (energy)
-      frame.surface_started = !frame.surface_slot.empty();
+      ledger->finish_evaluation();
   }
 
   /// Whether a point law has the split-node point function split_point<>().
@@ -295,26 +253,33 @@ namespace fracas::interfaces
   template <typename Law>
   struct has_split_point<
     Law,
-    std::void_t<decltype(std::declval<Law &>()
-                           .template split_point<
-                             false>(std::size_t(), 0.0, 0.0, 0.0, 0.0))>>
-    : std::true_type
+    std::void_t<decltype(std::declval<Law &>().template split_point<false>(
+      std::size_t(),
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      std::declval<energy::WorkIncrement &>()))>> : std::true_type
   {};
 
   /**
    * The base of the point laws (fault, breakable): the loop, the initial
    * tractions, the stable-step bound from the law's initial stiffness, the
-   * generic energy terms and the fields by name. Derived provides
+   * energy ledger's terms as fields, and the fields by name. Derived provides
    *   template <bool energy> PointTraction point(std::size_t p, std::size_t
-   *   k, double opening, double slip);   the point function (total
-   *   tractions) at point p of the batch's k-th interface
+   *   k, double opening, double slip, energy::WorkIncrement &w);   the point
+   *   function (total tractions) at point p of the batch's k-th interface;
+   *   if energy, it also fills w with the work it did by mechanism (the
+   *   terms it declares with add_with_accounting(): the loop adds them to
+   *   the ledger; a law that dissipates nothing leaves w alone)
    *   void begin_step(double time);         before each batch evaluation
    *   std::array<double, 2> initial_stiffness(std::size_t p) const;  k_n,
    *   k_t [Pa/m] before anything slips, for the stable step
    *   void initialize_points();             after the frame is set up
    *   template <bool energy> PointTraction split_point(std::size_t p, double
-   *   trial_normal, double trial_shear, double opening, double slip), the
-   *   point function on vertex points (split nodes, run_split_node_loop)
+   *   trial_normal, double trial_shear, double opening, double slip,
+   *   energy::WorkIncrement &w), the point function on vertex points (split
+   *   nodes, run_split_node_loop)
    *   void declare_law_fields(FieldSet &set) const;  the fields it provides
    * and registers its per-point fields with add_field().
    */
@@ -343,91 +308,19 @@ namespace fracas::interfaces
           frame.sigma_n0[p] = txn[0] * nx + txn[1] * ny;
           frame.tau0[p]     = txn[0] * ny - txn[1] * nx;
         }
-      frame.reported = points->reported;
-      dashpot        = dashpot_impedance(s);
+      dashpot = dashpot_impedance(s);
       fields.fill(nullptr);
       add_field(Field::normal_traction, &frame.normal);
       add_field(Field::shear_traction, &frame.shear);
       add_field(Field::initial_normal_traction, &frame.sigma_n0);
       add_field(Field::initial_shear_traction, &frame.tau0);
       derived().initialize_points();
+      if (s.ledger)
+        attach_ledger(*s.ledger);
       // Before the first step the tractions are the initial ones (the
       // nucleation may have changed tau0).
       frame.normal = frame.sigma_n0;
       frame.shear  = frame.tau0;
-    }
-
-    /**
-     * Vertex points on S_0 (the fault crossing it): the tie and the fault
-     * traction move force between the copies inside and outside V_0, so
-     * their work on the inside copies is work through S_0 (surface_work());
-     * the point itself counts as outside V_0.
-     */
-    void
-    set_energy_volume(const core::EnergyVolume &volume) override
-    {
-      frame.surface_slot.clear();
-      frame.surface_previous.clear();
-      frame.surface_points.clear();
-      if (!points->at_vertices || volume.whole_domain)
-        return;
-      std::vector<std::uint32_t> slot(points->copy_cell.size(),
-                                      PointFrame::no_slot);
-      std::uint32_t              n = 0;
-      frame.volume_share.assign(points->n(), 0.0);
-      for (std::size_t p = 0; p < points->n(); ++p)
-        {
-          frame.volume_share[p] = volume.share(points->x[p], points->y[p], -1);
-          if (frame.volume_share[p] >= 0)
-            continue;
-          frame.volume_share[p] = inside_share(volume, p);
-          frame.surface_points.push_back(p);
-          for (std::uint32_t c = points->copy_begin[p];
-               c < points->copy_begin[p + 1];
-               ++c)
-            if (volume.cell_inside[points->copy_cell[c]])
-              slot[c] = n++;
-        }
-      add_field(Field::volume_share, &frame.volume_share);
-      if (n == 0)
-        return;
-      frame.surface_slot = std::move(slot);
-      frame.surface_previous.assign(4 * std::size_t(n), 0.0);
-    }
-
-    /**
-     * The tie's and the fault traction's work on the inside copies at the
-     * vertices on S_0, plus the share of the point's traction change that the
-     * budget attributes to V_0 (its volume_share of w int (T - T0) . d[u]):
-     * what crosses S_0 there.
-     */
-    double
-    surface_work() const override
-    {
-      double work = frame.surface_work;
-      for (const std::uint32_t p : frame.surface_points)
-        {
-          const double nx = points->nx[p], ny = points->ny[p];
-          const double jx      = frame.previous_jump[2 * p],
-                       jy      = frame.previous_jump[2 * p + 1];
-          const double initial = frame.sigma_n0[p] * (jx * nx + jy * ny) +
-                                 frame.tau0[p] * (jx * ny - jy * nx);
-          work += frame.volume_share[p] * points->weight[p] *
-                  (frame.dissipated[p] - initial);
-        }
-      return work;
-    }
-
-    void
-    set_accounting(const bool on) override
-    {
-      Base::set_accounting(on);
-      const std::size_t n = on ? points->n() : 0;
-      frame.previous_jump.assign(2 * n, 0.0);
-      frame.previous_traction.assign(2 * n, 0.0);
-      frame.dissipated.assign(n, 0.0);
-      if (on)
-        add_field(Field::dissipated, &frame.dissipated);
     }
 
     void
@@ -440,52 +333,59 @@ namespace fracas::interfaces
       if constexpr (has_split_point<Derived>::value)
         if (points->at_vertices)
           {
-            if (this->accounting)
+            if (ledger)
               run_split_node_loop<true>(
-                *points, frame, input, force, derived());
+                *points, frame, input, force, derived(), ledger);
             else
               run_split_node_loop<false>(
-                *points, frame, input, force, derived());
+                *points, frame, input, force, derived(), ledger);
             return;
           }
-      if (this->accounting)
-        run_point_loop<true>(d, *points, b, frame, input.u, force, derived());
+      if (ledger)
+        run_point_loop<true>(
+          d, *points, b, frame, input.u, force, derived(), ledger);
       else
-        run_point_loop<false>(d, *points, b, frame, input.u, force, derived());
-    }
-
-    double
-    stored_energy(const double *) const override
-    {
-      // The forces are accounted as work (work_on_bulk): the elastic-loading
-      // springs' energy is part of it.
-      return 0;
-    }
-
-    double
-    work_on_bulk() const override
-    {
-      return frame.work_on_bulk;
+        run_point_loop<false>(
+          d, *points, b, frame, input.u, force, derived(), ledger);
     }
 
   private:
-    /// The share of vertex point p's length inside V_0: of the half edges to
-    /// its neighbours along the fault (points p - 1 and p + 1, ordered by (x,
-    /// y)), those towards a neighbour inside.
-    double
-    inside_share(const core::EnergyVolume &volume, const std::size_t p) const
+    /**
+     * With an energy ledger: the law's point ledger, sized for the terms its
+     * increments fill (the fields it declares with accounting) and the
+     * dashpot's; those fields are the ledger's arrays.
+     */
+    void
+    attach_ledger(energy::Ledger &whole)
     {
-      double inside = 0, total = 0;
-      for (const std::size_t q : {p - 1, p + 1})
-        if (q < points->n())
-          {
-            const double half = 0.5 * std::hypot(points->x[q] - points->x[p],
-                                                 points->y[q] - points->y[p]);
-            total += half;
-            inside += half * volume.share(points->x[q], points->y[q], 0.5);
-          }
-      return total > 0 ? inside / total : 0.5;
+      const auto c = this->setup.interface_class;
+      ledger       = &whole.points(c);
+      whole.set_active(c, true);
+      const FieldSet  declared = declared_fields();
+      energy::TermSet terms;
+      for (const auto &[field, term] : ledger_fields)
+        if (declared.provides(field, true))
+          terms.set(unsigned(term));
+      if (dashpot[0] > 0 || dashpot[1] > 0)
+        terms.set(unsigned(energy::Term::dashpot));
+      ledger->initialize(*points, terms, whole.volume());
+      for (const auto &[field, term] : ledger_fields)
+        if (ledger->has(term))
+          add_field(field, &ledger->values(term));
+      if (ledger->has_volume_share())
+        add_field(Field::volume_share, &ledger->volume_share());
     }
+
+    /// The fields that are terms of the ledger.
+    static constexpr std::pair<Field, energy::Term> ledger_fields[] = {
+      {Field::dissipated, energy::Term::work},
+      {Field::mode_one_work, energy::Term::mode_one},
+      {Field::mode_two_work, energy::Term::mode_two},
+      {Field::frictional_work, energy::Term::friction},
+      {Field::heat, energy::Term::heat},
+      {Field::dashpot_work, energy::Term::dashpot},
+      {Field::normal_slip_integral, energy::Term::normal_slip},
+      {Field::normal_weakening_integral, energy::Term::normal_weakening}};
 
   public:
     void
@@ -606,14 +506,7 @@ namespace fracas::interfaces
     {
       archive.io_fixed("normal", frame.normal);
       archive.io_fixed("shear", frame.shear);
-      archive.io_fixed("previous_jump", frame.previous_jump);
-      archive.io_fixed("previous_traction", frame.previous_traction);
-      archive.io_fixed("dissipated", frame.dissipated);
-      archive.io("work_on_bulk", frame.work_on_bulk);
       archive.io("started", frame.started);
-      archive.io_fixed("surface_previous", frame.surface_previous);
-      archive.io("surface_work", frame.surface_work);
-      archive.io("surface_started", frame.surface_started);
       archive.io("time_step", time_step);
       derived().serialize_law_state(archive);
     }
@@ -632,23 +525,14 @@ namespace fracas::interfaces
       fields[index(f)] = values;
     }
 
-    /// Sum over the points this rank reports of weight * value [J/m].
-    double
-    reported_integral(const std::vector<double> &per_point) const
-    {
-      double sum = 0;
-      for (std::size_t p = 0; p < per_point.size(); ++p)
-        if (frame.reported[p])
-          sum += points->weight[p] * per_point[p];
-      return sum;
-    }
-
     const core::PointGeometry *points = nullptr;
     PointFrame                 frame;
     /// The interface dashpot's Z_n, Z_t [Pa s/m] (0: none); the step of the
     /// current evaluation [s].
     std::array<double, 2> dashpot   = {{0, 0}};
     double                time_step = 0;
+    /// The law's energy accounts (nullptr: accounting off).
+    energy::PointLedger *ledger = nullptr;
 
   private:
     Derived &

@@ -1,10 +1,10 @@
 #ifndef fracas_postprocess_view_h
 #define fracas_postprocess_view_h
 
-#include <fracas/core/energy_volume.h>
 #include <fracas/core/initial_stress_field.h>
 #include <fracas/core/material.h>
 #include <fracas/core/offline_data.h>
+#include <fracas/energy/volume.h>
 
 #include <mpi.h>
 
@@ -22,13 +22,18 @@ namespace fracas::interfaces
   class InterfaceSystem;
 }
 
+namespace fracas::energy
+{
+  class Ledger;
+}
+
 namespace fracas::postprocess
 {
   /**
    * What a postprocessor may read of a run, and nothing it may change: the
    * time, the offline data, the material, the state (through the time
    * integrator and the elastic operator), the interface laws (their fields
-   * and energy terms by name), and where to write. Made once by the time
+   * by type), the energy ledger, and where to write. Made once by the time
    * loop after set-up. Only data headers are included here: a
    * postprocessor that calls the parts (integrator(), interfaces(),
    * elastic_operator()) includes their headers itself.
@@ -45,7 +50,8 @@ namespace fracas::postprocess
          const core::ElasticOperator       &op,
          const core::TimeIntegrator        &integrator,
          const interfaces::InterfaceSystem &interfaces,
-         const core::EnergyVolume          &energy_volume)
+         const energy::Volume              &energy_volume,
+         const energy::Ledger              *ledger)
       : comm(communicator)
       , directory(output_directory)
       , unit(length_unit)
@@ -56,6 +62,7 @@ namespace fracas::postprocess
       , ti(integrator)
       , system(interfaces)
       , volume(energy_volume)
+      , accounts(ledger)
     {}
 
     double
@@ -112,8 +119,15 @@ namespace fracas::postprocess
     {
       return system;
     }
+    /// The energy ledger (the laws' energy accounts by mechanism, the work
+    /// through S_0), or nullptr when no postprocessor needs energies.
+    const energy::Ledger *
+    ledger() const
+    {
+      return accounts;
+    }
     /// V_0 of the energy budget (inside S_0, or the whole domain).
-    const core::EnergyVolume &
+    const energy::Volume &
     energy_volume() const
     {
       return volume;
@@ -129,7 +143,8 @@ namespace fracas::postprocess
     const core::ElasticOperator       &op;
     const core::TimeIntegrator        &ti;
     const interfaces::InterfaceSystem &system;
-    const core::EnergyVolume          &volume;
+    const energy::Volume              &volume;
+    const energy::Ledger              *accounts;
   };
 } // namespace fracas::postprocess
 

@@ -1,13 +1,16 @@
 #include <fracas/base/input_error.h>
-#include <fracas/core/energy_volume.h>
+#include <fracas/energy/volume.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
-namespace fracas::core
+namespace fracas::energy
 {
+  using core::Interfaces;
+  using core::OfflineData;
+
   namespace
   {
     /// Ends a, b of interface i (from its minus cell's nodes) [m].
@@ -30,10 +33,10 @@ namespace fracas::core
     }
   } // namespace
 
-  EnergyVolume
-  locate_energy_volume(const OfflineData &data, const MPI_Comm comm)
+  Volume
+  locate_volume(const OfflineData &data, const MPI_Comm comm)
   {
-    EnergyVolume      v;
+    Volume            v;
     const Interfaces &in   = data.interfaces;
     unsigned long     mine = in.energy_surface.size(), n_surface = 0;
     MPI_Allreduce(&mine, &n_surface, 1, MPI_UNSIGNED_LONG, MPI_SUM, comm);
@@ -96,4 +99,4 @@ namespace fracas::core
       }
     return v;
   }
-} // namespace fracas::core
+} // namespace fracas::energy

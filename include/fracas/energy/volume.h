@@ -1,5 +1,5 @@
-#ifndef fracas_core_energy_volume_h
-#define fracas_core_energy_volume_h
+#ifndef fracas_energy_volume_h
+#define fracas_energy_volume_h
 
 #include <fracas/core/offline_data.h>
 
@@ -9,14 +9,14 @@
 #include <cstdint>
 #include <vector>
 
-namespace fracas::core
+namespace fracas::energy
 {
   /**
    * The volume V_0 of the energy budget: the cells inside the closed surface
    * S_0 (mesh edges the mesher embeds as a rectangle), or the whole domain
    * when the mesh has no S_0 edges. Found once at set-up from the geometry.
    */
-  struct EnergyVolume
+  struct Volume
   {
     bool                  whole_domain = true;
     std::array<double, 4> box          = {
@@ -49,8 +49,8 @@ namespace fracas::core
    * bounding box over all ranks); throws InputError if an S_0 edge is not on
    * that rectangle's sides.
    */
-  EnergyVolume
-  locate_energy_volume(const OfflineData &data, MPI_Comm communicator);
-} // namespace fracas::core
+  Volume
+  locate_volume(const core::OfflineData &data, MPI_Comm communicator);
+} // namespace fracas::energy
 
 #endif
