@@ -24,7 +24,6 @@ namespace fracas::energy
        ~TermSet().set(unsigned(Term::work)).set(unsigned(Term::dashpot)))
         .any();
     previous_jump.assign(2 * n, 0.0);
-    previous_traction.assign(2 * n, 0.0);
     previous_dashpot.assign(has_dashpot ? 2 * n : 0, 0.0);
     work_on_cells = 0;
     started       = false;
@@ -123,7 +122,6 @@ namespace fracas::energy
     for (unsigned int k = 0; k < n_terms; ++k)
       archive.io_fixed(names[k], per_point[k]);
     archive.io_fixed("previous_jump", previous_jump);
-    archive.io_fixed("previous_traction", previous_traction);
     archive.io_fixed("previous_dashpot", previous_dashpot);
     archive.io("work_on_cells", work_on_cells);
     archive.io("started", started);

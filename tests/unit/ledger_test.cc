@@ -50,10 +50,11 @@ TEST(PointLedger, SpringWorkIsExact)
   PointLedger            ledger;
   ledger.initialize(geometry, terms({}), volume);
   const double k = 3e9, sigma_n0 = -2e6, nx = 0.6, ny = 0.8;
-  double       j = 0;
+  double       j = 0, previous = 0; // the last evaluation's traction
   for (unsigned int n = 0; n <= 200; ++n)
     {
       j = 1e-3 * std::sin(0.05 * n) + 2e-4 * std::cos(0.13 * n);
+      const double traction = sigma_n0 + k * j;
       for (std::size_t p = 0; p < 2; ++p)
         ledger.account(p,
                        WorkIncrement(),
@@ -62,13 +63,16 @@ TEST(PointLedger, SpringWorkIsExact)
                         ny,
                         j * nx,
                         j * ny,
-                        sigma_n0 + k * j,
+                        traction,
                         0,
                         0,
                         0,
                         sigma_n0,
+                        0,
+                        previous,
                         0});
       ledger.finish_evaluation();
+      previous = traction;
     }
   const double j0      = 2e-4; // the first evaluation's jump
   const double exact_w = sigma_n0 * (j - j0) + 0.5 * k * (j * j - j0 * j0);
@@ -104,7 +108,19 @@ TEST(PointLedger, DashpotWorkAndTypedIncrements)
       const double j = v * dt * n;
       ledger.account(0,
                      increment,
-                     {0.5, nx, ny, j * nx, j * ny, z * v, 0, z * v, 0, 0, 0});
+                     {0.5,
+                      nx,
+                      ny,
+                      j * nx,
+                      j * ny,
+                      z * v,
+                      0,
+                      z * v,
+                      0,
+                      0,
+                      0,
+                      n > 0 ? z * v : 0,
+                      0});
       ledger.finish_evaluation();
     }
   const double exact = z * v * v * dt * (steps - 1);

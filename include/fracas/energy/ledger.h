@@ -43,6 +43,9 @@ namespace fracas::energy
     double dashpot_normal = 0; ///< its dashpot part [Pa]
     double dashpot_shear  = 0;
     double sigma_n0 = 0, tau0 = 0; ///< the initial tractions [Pa]
+    /// The total traction of the point's previous evaluation (the law
+    /// keeps it: the ledger does not store it again) [Pa]
+    double previous_normal = 0, previous_shear = 0;
   };
 
   /// The per-point terms a point ledger can hold.
@@ -69,8 +72,9 @@ namespace fracas::energy
 
   /**
    * The energy accounts of one point law's points (structure of arrays):
-   * the terms it declared, per point; the leapfrog memory (last jump and
-   * total traction, x and y); the work of the traction change on the cells
+   * the terms it declared, per point; the leapfrog memory (last jump, x
+   * and y, and the dashpot's last traction; the last total traction is the
+   * law's frame); the work of the traction change on the cells
    * (points whose minus cell is owned here); and, for vertex points on S_0
    * (a split-node fault crossing it), the work through S_0. The point loop
    * writes it (account()); the energy budget reads it.
@@ -120,9 +124,10 @@ namespace fracas::energy
       const double Tx = normal * nx + shear * tx, Ty = normal * ny + shear * ty;
       if (started)
         {
-          const double djx = jx - previous_jump[2 * p],
-                       djy = jy - previous_jump[2 * p + 1];
-          const double *T  = &previous_traction[2 * p];
+          const double djx  = jx - previous_jump[2 * p],
+                       djy  = jy - previous_jump[2 * p + 1];
+          const double T[2] = {e.previous_normal * nx + e.previous_shear * tx,
+                               e.previous_normal * ny + e.previous_shear * ty};
           per_point[0][p] += 0.5 * ((T[0] + Tx) * djx + (T[1] + Ty) * djy);
           if (has_dashpot)
             {
@@ -140,10 +145,8 @@ namespace fracas::energy
                 ((T[0] - t0x + Tx - t0x) * djx + (T[1] - t0y + Ty - t0y) * djy);
             }
         }
-      previous_jump[2 * p]         = jx;
-      previous_jump[2 * p + 1]     = jy;
-      previous_traction[2 * p]     = Tx;
-      previous_traction[2 * p + 1] = Ty;
+      previous_jump[2 * p]     = jx;
+      previous_jump[2 * p + 1] = jy;
       if (has_dashpot)
         {
           previous_dashpot[2 * p]     = dashpot_normal;
@@ -260,9 +263,9 @@ namespace fracas::energy
     bool                                     has_law_terms = false;
     bool                                     has_dashpot   = false;
     std::array<std::vector<double>, n_terms> per_point;
-    std::vector<double> previous_jump, previous_traction, previous_dashpot;
-    double              work_on_cells = 0;
-    bool                started       = false;
+    std::vector<double>                      previous_jump, previous_dashpot;
+    double                                   work_on_cells = 0;
+    bool                                     started       = false;
     // Vertex points on S_0: per node copy its slot, per slot the previous
     // force change and displacement (x, y each); the points on S_0.
     std::vector<std::uint32_t> slots;

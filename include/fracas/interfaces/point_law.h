@@ -40,7 +40,7 @@ namespace fracas::interfaces
   };
 
   /// The ledger's account of one evaluation of point p (see
-  /// energy::PointLedger::account).
+  /// energy::PointLedger::account), before the frame takes its tractions.
   inline void
   account(energy::PointLedger         &ledger,
           const PointFrame            &frame,
@@ -65,7 +65,9 @@ namespace fracas::interfaces
                     t.dashpot_normal,
                     t.dashpot_shear,
                     frame.sigma_n0[p],
-                    frame.tau0[p]});
+                    frame.tau0[p],
+                    frame.normal[p],
+                    frame.shear[p]});
   }
 
   /**
