@@ -481,6 +481,8 @@ namespace fracas
     }
     integrator->serialize_state(archive);
     interfaces.serialize_state(archive);
+    if (ledger)
+      ledger->serialize_state(archive);
     postprocessors.serialize_state(archive);
   }
 

@@ -152,7 +152,7 @@ namespace fracas::energy
     for (unsigned int k = 0; k < core::n_interface_classes; ++k)
       if (k == unsigned(core::InterfaceClass::glue))
         sum += -owned_glue_dissipation();
-      else if (active[k])
+      else if (point_ledgers[k].in_use())
         sum += point_ledgers[k].work_on_bulk();
     return sum;
   }
@@ -178,7 +178,7 @@ namespace fracas::energy
               result.push_back({prefix + "dashpot", owned_glue_dissipation()});
             continue;
           }
-        if (!active[k])
+        if (!point_ledgers[k].in_use())
           continue;
         for (const auto &[term, name] : reported_terms)
           if (point_ledgers[k].has(term))
@@ -193,7 +193,7 @@ namespace fracas::energy
   {
     base::StateArchive::Scope scope(archive, "energy");
     for (unsigned int k = 0; k < core::n_interface_classes; ++k)
-      if (active[k])
+      if (point_ledgers[k].in_use())
         {
           base::StateArchive::Scope law_scope(
             archive, core::class_name(core::InterfaceClass(k)));

@@ -368,8 +368,6 @@ namespace fracas::interfaces
             archive, core::class_name(static_cast<core::InterfaceClass>(c)));
           laws[c]->serialize_state(archive);
         }
-    if (ledger)
-      ledger->serialize_state(archive);
   }
 
   std::size_t

@@ -91,6 +91,13 @@ namespace fracas::energy
                const TermSet             &terms,
                const Volume              &volume);
 
+    /// True once a law has sized it (the class has a point law).
+    bool
+    in_use() const
+    {
+      return points != nullptr;
+    }
+
     bool
     has(const Term t) const
     {
@@ -114,43 +121,41 @@ namespace fracas::energy
             const WorkIncrement   &increment,
             const PointEvaluation &e)
     {
-      const double nx = e.nx, ny = e.ny, jx = e.jx, jy = e.jy, w = e.weight;
-      const double normal = e.normal, shear = e.shear;
-      const double dashpot_normal = e.dashpot_normal,
-                   dashpot_shear  = e.dashpot_shear;
-      const double sigma_n0 = e.sigma_n0, tau0 = e.tau0;
       add(p, increment);
-      const double tx = ny, ty = -nx;
-      const double Tx = normal * nx + shear * tx, Ty = normal * ny + shear * ty;
+      const double tx = e.ny, ty = -e.nx;
+      const double Tx = e.normal * e.nx + e.shear * tx,
+                   Ty = e.normal * e.ny + e.shear * ty;
       if (started)
         {
-          const double djx  = jx - previous_jump[2 * p],
-                       djy  = jy - previous_jump[2 * p + 1];
-          const double T[2] = {e.previous_normal * nx + e.previous_shear * tx,
-                               e.previous_normal * ny + e.previous_shear * ty};
-          per_point[0][p] += 0.5 * ((T[0] + Tx) * djx + (T[1] + Ty) * djy);
+          const double djx  = e.jx - previous_jump[2 * p],
+                       djy  = e.jy - previous_jump[2 * p + 1];
+          const double T[2] = {e.previous_normal * e.nx + e.previous_shear * tx,
+                               e.previous_normal * e.ny +
+                                 e.previous_shear * ty};
+          per_point[unsigned(Term::work)][p] +=
+            0.5 * ((T[0] + Tx) * djx + (T[1] + Ty) * djy);
           if (has_dashpot)
             {
               const double *D = &previous_dashpot[2 * p];
               per_point[unsigned(Term::dashpot)][p] +=
-                0.5 * ((D[0] + dashpot_normal) * (djx * nx + djy * ny) +
-                       (D[1] + dashpot_shear) * (djx * tx + djy * ty));
+                0.5 * ((D[0] + e.dashpot_normal) * (djx * e.nx + djy * e.ny) +
+                       (D[1] + e.dashpot_shear) * (djx * tx + djy * ty));
             }
           if ((*reported)[p])
             {
-              const double t0x = sigma_n0 * nx + tau0 * tx,
-                           t0y = sigma_n0 * ny + tau0 * ty;
+              const double t0x = e.sigma_n0 * e.nx + e.tau0 * tx,
+                           t0y = e.sigma_n0 * e.ny + e.tau0 * ty;
               work_on_cells -=
-                0.5 * w *
+                0.5 * e.weight *
                 ((T[0] - t0x + Tx - t0x) * djx + (T[1] - t0y + Ty - t0y) * djy);
             }
         }
-      previous_jump[2 * p]     = jx;
-      previous_jump[2 * p + 1] = jy;
+      previous_jump[2 * p]     = e.jx;
+      previous_jump[2 * p + 1] = e.jy;
       if (has_dashpot)
         {
-          previous_dashpot[2 * p]     = dashpot_normal;
-          previous_dashpot[2 * p + 1] = dashpot_shear;
+          previous_dashpot[2 * p]     = e.dashpot_normal;
+          previous_dashpot[2 * p + 1] = e.dashpot_shear;
         }
     }
 
@@ -344,14 +349,6 @@ namespace fracas::energy
       return *v;
     }
 
-    /// Marks the classes whose law keeps a point ledger (their order of
-    /// report: fault, breakable) and whether the glue dashpot acts.
-    void
-    set_active(const core::InterfaceClass c, const bool on)
-    {
-      active[unsigned(c)] = on;
-    }
-
     /// The work on the cells of every law's forces that do not derive from
     /// a stored energy (this rank) [J/m].
     double
@@ -375,10 +372,8 @@ namespace fracas::energy
     const core::OfflineData                           *data = nullptr;
     const Volume                                      *v    = nullptr;
     std::array<PointLedger, core::n_interface_classes> point_ledgers;
-    std::array<bool, core::n_interface_classes>        active = {
-             {false, false, false}};
-    GlueLedger  glue_ledger;
-    SurfaceWork surface_work;
+    GlueLedger                                         glue_ledger;
+    SurfaceWork                                        surface_work;
   };
 } // namespace fracas::energy
 

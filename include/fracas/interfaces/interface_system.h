@@ -86,7 +86,8 @@ namespace fracas::interfaces
                                 const std::vector<double> &mass,
                                 std::vector<double> &row_sums) const override;
 
-    /// Every law's running state and the ledger's (checkpoints).
+    /// Every law's running state (checkpoints; the ledger's is the time
+    /// loop's, which owns it).
     void
     serialize_state(base::StateArchive &archive);
 

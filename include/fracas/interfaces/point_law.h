@@ -360,9 +360,8 @@ namespace fracas::interfaces
     void
     attach_ledger(energy::Ledger &whole)
     {
-      const auto c = this->setup.interface_class;
-      ledger       = &whole.points(c);
-      whole.set_active(c, true);
+      const auto c             = this->setup.interface_class;
+      ledger                   = &whole.points(c);
       const FieldSet  declared = declared_fields();
       energy::TermSet terms;
       for (const auto &[field, term] : ledger_fields)
