@@ -6,6 +6,7 @@
 #include <fracas/base/mpi_tools.h>
 #include <fracas/base/parameters.h>
 #include <fracas/base/stop_signal.h>
+#include <fracas/core/compliance_correction.h>
 #include <fracas/core/offline_data_builder.h>
 #include <fracas/time_loop.h>
 
@@ -144,6 +145,7 @@ namespace fracas
     exchange = std::make_unique<core::GhostExchange>(offline.ghosts,
                                                      comm,
                                                      core::dofs_per_cell);
+    correct_spring_compliance();
     setup_source();
     integrator               = std::make_unique<core::TimeIntegrator>(offline,
                                                         *op,
@@ -193,6 +195,37 @@ namespace fracas
                              integrator->initial_velocity());
     integrator->initialize();
     postprocessors.initialize(*view);
+  }
+
+  void
+  TimeLoop::correct_spring_compliance()
+  {
+    if (!interfaces.corrects_spring_compliance())
+      return;
+    std::vector<double> stiffness = core::compliance_corrected_stiffness(
+      offline,
+      material.lambda(),
+      material.mu(),
+      interfaces.intact_stiffness(),
+      "Interfaces/Correct spring compliance");
+    // The shear modulus C_22 against mu: how much the springs soften.
+    double largest = 0, sum = 0;
+    for (std::uint32_t c = 0; c < offline.cells.n_owned; ++c)
+      {
+        const double ratio = stiffness[6 * std::size_t(c) + 5] / material.mu();
+        largest            = std::max(largest, ratio);
+        sum += ratio;
+      }
+    stiffness.resize(6 * std::size_t(offline.cells.n_total()));
+    exchange->exchange(stiffness.data());
+    op->set_cell_stiffness(std::move(stiffness));
+    const double n_cells =
+      Utilities::MPI::sum(double(offline.cells.n_owned), comm);
+    pcout << std::setprecision(4)
+          << "Spring compliance corrected: the cells' shear stiffness is "
+          << Utilities::MPI::sum(sum, comm) / n_cells
+          << " mu on average, up to " << Utilities::MPI::max(largest, comm)
+          << " mu\n";
   }
 
   void

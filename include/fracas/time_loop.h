@@ -69,6 +69,9 @@ namespace fracas
   private:
     void
     setup();
+    /// Interfaces/Correct spring compliance: each cell's own stiffness.
+    void
+    correct_spring_compliance();
     void
     setup_source();
     void

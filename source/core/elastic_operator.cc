@@ -1,3 +1,4 @@
+#include <fracas/core/compliance_correction.h>
 #include <fracas/core/constant_strain.h>
 #include <fracas/core/elastic_operator.h>
 
@@ -50,6 +51,12 @@ namespace fracas::core
   }
 
   void
+  ElasticOperator::set_cell_stiffness(std::vector<double> stiffness_per_cell)
+  {
+    cell_stiffness = std::move(stiffness_per_cell);
+  }
+
+  void
   ElasticOperator::combine_viscosities()
   {
     viscosity_lambda.clear();
@@ -78,10 +85,13 @@ namespace fracas::core
     const double *gx = &data.cells.gradient[6 * std::size_t(c)];
     double        e[3];
     triangle_strain(gx, gx + 3, u, e);
-    plane_strain_stress(lambda, mu, e, stress);
+    if (has_cell_stiffness())
+      voigt_stress(&cell_stiffness[6 * std::size_t(c)], e, stress);
+    else
+      plane_strain_stress(lambda, mu, e, stress);
   }
 
-  template <bool damped, bool account, bool store_stress>
+  template <bool damped, bool account, bool store_stress, bool own_stiffness>
   void
   ElasticOperator::cell_loop(const std::uint32_t begin,
                              const std::uint32_t end,
@@ -116,7 +126,10 @@ namespace fracas::core
         double e[3];
         triangle_strain(gx, gy, uc, e);
         double s[3];
-        plane_strain_stress(lambda, mu, e, s);
+        if constexpr (own_stiffness)
+          voigt_stress(&cell_stiffness[6 * std::size_t(c)], e, s);
+        else
+          plane_strain_stress(lambda, mu, e, s);
         if constexpr (store_stress)
           for (unsigned int k = 0; k < 3; ++k)
             stress[3 * std::size_t(c) + k] = s[k];
@@ -162,10 +175,16 @@ namespace fracas::core
     const auto run = [&](auto damped, auto accounted) -> void {
       constexpr bool d = decltype(damped)::value,
                      a = decltype(accounted)::value;
+      if (has_cell_stiffness())
+        return stress ?
+                 cell_loop<d, a, true, true>(
+                   begin, end, dt, inverse_mass, u, v, f, dissipation, stress) :
+                 cell_loop<d, a, false, true>(
+                   begin, end, dt, inverse_mass, u, v, f, dissipation, stress);
       return stress ?
-               cell_loop<d, a, true>(
+               cell_loop<d, a, true, false>(
                  begin, end, dt, inverse_mass, u, v, f, dissipation, stress) :
-               cell_loop<d, a, false>(
+               cell_loop<d, a, false, false>(
                  begin, end, dt, inverse_mass, u, v, f, dissipation, stress);
     };
     using yes = std::true_type;
@@ -257,19 +276,37 @@ namespace fracas::core
               S[i][j] += L[k][i] * BBt[k][l] * L[l][j];
       return 3 * largest_eigenvalue(S) / density;
     }
+
+    /// Lower Cholesky factor L (D = L L^T) of a symmetric positive definite
+    /// 3x3 D given by its 6 upper entries D00 D01 D02 D11 D12 D22.
+    void
+    cholesky(const double *D, double L[3][3])
+    {
+      const double l00 = std::sqrt(D[0]);
+      const double l10 = D[1] / l00, l20 = D[2] / l00;
+      const double l11     = std::sqrt(D[3] - l10 * l10);
+      const double l21     = (D[4] - l20 * l10) / l11;
+      const double l22     = std::sqrt(D[5] - l20 * l20 - l21 * l21);
+      const double M[3][3] = {{l00, 0, 0}, {l10, l11, 0}, {l20, l21, l22}};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          L[i][j] = M[i][j];
+    }
   } // namespace
 
   double
   ElasticOperator::max_element_eigenvalue() const
   {
-    // Cholesky factor of the plane-strain D (Voigt, engineering shear).
-    const double l00 = std::sqrt(lambda + 2 * mu), l10 = lambda / l00;
-    const double L[3][3] = {{l00, 0, 0},
-                            {l10, std::sqrt(lambda + 2 * mu - l10 * l10), 0},
-                            {0, 0, std::sqrt(mu)}};
-    double       bound   = 0;
+    const double isotropic[6] = {
+      lambda + 2 * mu, lambda, 0, lambda + 2 * mu, 0, mu};
+    double bound = 0;
     for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
       {
+        const double *D = has_cell_stiffness() ?
+                            &cell_stiffness[6 * std::size_t(c)] :
+                            isotropic;
+        double        L[3][3];
+        cholesky(D, L);
         const double *gx = &data.cells.gradient[6 * std::size_t(c)];
         bound = std::max(bound, element_eigenvalue(gx, gx + 3, L, density));
       }

@@ -79,8 +79,14 @@ namespace fracas::interfaces
                            u + 6 * std::size_t(in.cell_plus[i]));
     }
 
-  private:
-  public:
+    std::array<double, 2>
+    intact_stiffness(const std::uint32_t i) const override
+    {
+      const double k =
+        k_length[i - setup.batch.begin] / setup.data->interfaces.length[i];
+      return {{k, k}};
+    }
+
     void
     traction_change(const std::uint32_t i,
                     const unsigned int  q,

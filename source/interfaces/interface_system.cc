@@ -92,6 +92,18 @@ namespace fracas::interfaces
       "(damping ratio) and dissipates the energy budget's E_dashpot. 0: none, "
       "at no cost. Not on the fault's edges. See doc/numerical-damping.md.");
     prm.declare_entry(
+      "Correct spring compliance",
+      "false",
+      Patterns::Bool(),
+      "Stiffen each cell so that it and half of the springs on its edges "
+      "(the glue's penalty, the breakable and fault laws' elastic loading; "
+      "SIPG and split nodes have none) together have the material's "
+      "compliance: C_cell = (C^-1 - sum_e L_e / (2 A) P_e)^-1, P_e the "
+      "strain a spring of stiffness k adds under a uniform stress. It removes "
+      "the springs' artificial softening (about 1/factor) to first order, so "
+      "a low penalty factor (a larger stable step) keeps the wave speeds; a "
+      "broken spring keeps its cells' correction. See doc/model.md.");
+    prm.declare_entry(
       "Breakable region",
       "0",
       Patterns::Anything(),
@@ -106,16 +118,17 @@ namespace fracas::interfaces
   {
     constants = c;
     prm.enter_subsection("Interfaces");
-    glue_name         = prm.get("Glue law");
-    points_per_edge   = prm.get_integer("Points per edge");
-    placement         = prm.get("Point placement") == "nodes" ?
-                          core::PointPlacement::nodes :
-                          core::PointPlacement::gauss;
-    fault_name        = prm.get("Fault law");
-    breakable_name    = prm.get("Breakable law");
-    region_expression = prm.get("Breakable region");
-    dashpot_fraction  = prm.get_double("Dashpot fraction");
-    const auto k      = [](core::InterfaceClass c) {
+    glue_name          = prm.get("Glue law");
+    points_per_edge    = prm.get_integer("Points per edge");
+    placement          = prm.get("Point placement") == "nodes" ?
+                           core::PointPlacement::nodes :
+                           core::PointPlacement::gauss;
+    fault_name         = prm.get("Fault law");
+    breakable_name     = prm.get("Breakable law");
+    region_expression  = prm.get("Breakable region");
+    dashpot_fraction   = prm.get_double("Dashpot fraction");
+    correct_compliance = prm.get_bool("Correct spring compliance");
+    const auto k       = [](core::InterfaceClass c) {
       return static_cast<unsigned>(c);
     };
     laws[k(core::InterfaceClass::glue)] = create_law<GlueLawRegistry>(
@@ -416,5 +429,21 @@ namespace fracas::interfaces
         << name(laws[0], fault_name) << "), " << totals[1] << " breakable ("
         << name(laws[1], breakable_name) << "), " << totals[2] << " glue ("
         << glue_name << ")\n";
+  }
+
+  core::SpringStiffness
+  InterfaceSystem::intact_stiffness() const
+  {
+    const std::size_t     n = data->interfaces.n();
+    core::SpringStiffness k{std::vector<double>(n, 0.0),
+                            std::vector<double>(n, 0.0)};
+    for (std::uint32_t i = 0; i < n; ++i)
+      {
+        const std::array<double, 2> ki =
+          law_of_interface(i)->intact_stiffness(i);
+        k.normal[i]     = ki[0];
+        k.tangential[i] = ki[1];
+      }
+    return k;
   }
 } // namespace fracas::interfaces

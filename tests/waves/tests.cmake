@@ -22,6 +22,15 @@ plane_wave_test(plane-p-penalty-1000 plane-p.prm 6000 1.0 first "0.02566,0.01089
   --set "Interfaces/penalty/Penalty factor=1000")
 plane_wave_test(plane-s-penalty-1000 plane-s.prm 3464 1.0 first "0.0205902,0.00515135,0.00379896"
   --set "Interfaces/penalty/Penalty factor=1000")
+# The penalty joint at factor 10 with its compliance corrected (each cell
+# stiffened by its half of its edges' springs, Interfaces/Correct spring
+# compliance): it converges (order ~1.2-2) instead of stalling at the 5 %
+# speed error the uncorrected factor 10 has (0.28 relative error at every h,
+# benchmarks/accuracy-of-coupling), at the steps of factor 10.
+plane_wave_test(plane-p-penalty-10-corrected plane-p.prm 6000 1.0 first "0.0236814,0.010199,0.00461204"
+  --set "Interfaces/penalty/Penalty factor=10" --set "Interfaces/Correct spring compliance=true")
+plane_wave_test(plane-s-penalty-10-corrected plane-s.prm 3464 1.0 first "0.0181501,0.00495699,0.00211157"
+  --set "Interfaces/penalty/Penalty factor=10" --set "Interfaces/Correct spring compliance=true")
 
 # Absorbing boundaries: a normally incident plane P pulse leaves < 1 % of its
 # energy behind, the cylindrical waves of a point source < 5 % of the largest energy.

@@ -34,6 +34,21 @@ namespace fracas::core
     void
     set_kelvin_voigt_unit(double cell_time_step);
 
+    /**
+     * Gives every cell its own plane-strain stiffness (the compliance
+     * correction of the penalty springs, see compliance_correction.h): 6
+     * upper Voigt entries per cell, owned then ghost cells. Without it the
+     * cells take the material's isotropic lambda, mu.
+     */
+    void
+    set_cell_stiffness(std::vector<double> stiffness_per_cell);
+
+    bool
+    has_cell_stiffness() const
+    {
+      return !cell_stiffness.empty();
+    }
+
     bool
     has_kelvin_voigt() const
     {
@@ -95,7 +110,8 @@ namespace fracas::core
     {
       return std::size_t(data.cells.n_owned) *
              (2 * 3 * 6 * sizeof(double) + 8 * sizeof(double) +
-              (has_damping() ? 2 * sizeof(double) : 0));
+              (has_damping() ? 2 * sizeof(double) : 0) +
+              (has_cell_stiffness() ? 6 * sizeof(double) : 0));
     }
 
     bool
@@ -105,7 +121,7 @@ namespace fracas::core
     }
 
   private:
-    template <bool damped, bool account, bool store_stress>
+    template <bool damped, bool account, bool store_stress, bool own_stiffness>
     void
     cell_loop(std::uint32_t begin,
               std::uint32_t end,
@@ -129,6 +145,8 @@ namespace fracas::core
     double              kelvin_voigt_unit = 0; ///< dt_cells [s]
     /// The viscosity per owned cell [Pa s]; empty without damping.
     std::vector<double> viscosity_lambda, viscosity_mu;
+    /// 6 per cell (owned, ghost), see set_cell_stiffness(); empty: isotropic.
+    std::vector<double> cell_stiffness;
   };
 } // namespace fracas::core
 

@@ -183,6 +183,19 @@ namespace fracas::interfaces
     }
 
     /**
+     * The stiffness of the intact springs of interface i, normal and
+     * tangential, traction per jump [Pa/m] (the law's penalty or elastic
+     * loading, before any damage); {0, 0} for a coupling with no spring
+     * compliance (SIPG, split nodes). The compliance correction reads it.
+     */
+    virtual std::array<double, 2>
+    intact_stiffness(const std::uint32_t i) const
+    {
+      (void)i;
+      return {{0, 0}};
+    }
+
+    /**
      * The energy stored in interface i at u [J/m]: the glue's springs (and
      * SIPG's consistency term); 0 for the point laws, whose springs are in
      * their work on the jump.

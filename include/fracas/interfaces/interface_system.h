@@ -6,6 +6,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <fracas/base/parameters.h>
+#include <fracas/core/compliance_correction.h>
 #include <fracas/core/couplings.h>
 #include <fracas/core/edge_quadrature.h>
 #include <fracas/core/offline_data.h>
@@ -131,16 +132,30 @@ namespace fracas::interfaces
       return breakable_name != "none";
     }
 
+    /// Whether the cells are stiffened to cancel the springs' compliance
+    /// (Interfaces/Correct spring compliance).
+    bool
+    corrects_spring_compliance() const
+    {
+      return correct_compliance;
+    }
+
+    /// Every interface's intact spring stiffness, from its law (after
+    /// initialize()).
+    core::SpringStiffness
+    intact_stiffness() const;
+
     /// Prints the counts per class and of the fault and S_0 edges.
     void
     print_summary(std::ostream &out, MPI_Comm communicator) const;
 
   private:
     std::string          glue_name, fault_name, breakable_name;
-    unsigned int         points_per_edge   = 2;
-    core::PointPlacement placement         = core::PointPlacement::gauss;
-    std::string          region_expression = "0";
-    double               dashpot_fraction  = 0;
+    unsigned int         points_per_edge    = 2;
+    core::PointPlacement placement          = core::PointPlacement::gauss;
+    std::string          region_expression  = "0";
+    double               dashpot_fraction   = 0;
+    bool                 correct_compliance = false;
     Constants            constants;
     std::unique_ptr<dealii::FunctionParser<2>>                           region;
     std::array<std::unique_ptr<InterfaceLaw>, core::n_interface_classes> laws;

@@ -512,6 +512,16 @@ namespace fracas::interfaces
       derived().serialize_law_state(archive);
     }
 
+    /// The law's springs before anything slips (its first point on edge i);
+    /// vertex points (split nodes) have none.
+    std::array<double, 2>
+    intact_stiffness(const std::uint32_t i) const override
+    {
+      if (points->at_vertices)
+        return {{0, 0}};
+      return derived().initial_stiffness(point_index(i, 0));
+    }
+
     std::size_t
     point_index(const std::uint32_t i, const unsigned int q) const
     {
