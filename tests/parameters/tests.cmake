@@ -81,3 +81,8 @@ bad_input(scene-constant-defined-twice "Initial stress/depth: the constant .R0' 
   --validate ${PROJECT_SOURCE_DIR}/prm/case-study/z2km-S1.0-damage.prm --set "Scene/Constants=R0=5")
 bad_input(scene-constant-malformed "Scene/Constants: <X1> is not .name = value'"
   --validate ${SMALL} --set "Scene/Constants=X1")
+# Springs too soft for the compliance correction (factor 0.5: their
+# compliance exceeds the cells'): refused at set-up, naming the key.
+bad_input(correction-of-too-soft-springs "Interfaces/Correct spring compliance: the springs on the edges of a cell"
+  ${SMALL} --set "Interfaces/penalty/Penalty factor=0.5" --set "Interfaces/Correct spring compliance=true"
+  --set "Time/End time=0")
