@@ -139,6 +139,18 @@ def table(results, options):
               f"{fmt('tensile_fraction', '{:.2f}')} / {fmt('shear_fraction', '{:.2f}')}, width "
               f"{fmt('along_fault_width_R0', '{:.2f}')} R_0, residual {fmt('budget_rel_residual')}, "
               f"{fmt('damage_wall_s', '{}')} s")
+    # One line per measured quantity as well (stable names for the READMEs).
+    units = {"plane_l2_error": "relative", "tpv3_rms_own_percent": "%", "tpv3_zigzag_ms": "ms",
+             "transition_right_R0": "R_0", "transition_left_R0": "R_0", "twin_steps": "steps",
+             "twin_wall_s": "s", "steps_per_simulated_s": "1/s", "fractures": "fractures",
+             "tensile_fraction": "by length", "shear_fraction": "by length", "along_fault_width_R0": "R_0",
+             "budget_rel_residual": "relative", "damage_wall_s": "s"}
+    for r in rows:
+        name = re.sub(r"[^A-Za-z0-9.]+", "_", r["option"]).strip("_")
+        for key, unit in units.items():
+            if r[key] is not None:
+                value = f"{r[key]:.4g}" if isinstance(r[key], float) else r[key]
+                print(f"figure: {name}_{key}: {value} {unit}")
 
 
 def main():
