@@ -223,6 +223,35 @@ TEST(CohesivePoint, PureModeOneLoadUnloadReload)
   EXPECT_DOUBLE_EQ(t.shear, 0.0);
 }
 
+// The work of the traction on the opening, from intact to broken, is G_IC
+// plus the energy the quadratic loading stored before softening,
+// 2/3 C_I^p delta_I^{c,e} = 4/3 C_I^p^2 / k_n: a broken point keeps none of
+// it (the loading's work counted in fracture energy; doc/model.md 4.1). At
+// k_n = 10 E / h of the 2 km case it is about 1.1 G_IC.
+TEST(CohesivePoint, WorkToBreakInModeOneAddsTheLoadingsEnergy)
+{
+  auto p             = cohesive();
+  p.normal_stiffness = p.tangent_stiffness = 10 * 7.5e10 / 95;
+  const double de                          = p.tensile_elastic_opening(),
+               dc                          = de + p.tensile_softening_opening();
+  CohesiveState s;
+  const int     n    = 200000;
+  double        work = 0, previous = 0;
+  for (int k = 1; k <= n; ++k)
+    {
+      const double opening = 1.1 * dc * k / n;
+      const double t = cohesive_point_traction(p, opening, 0.0, dt, s).normal;
+      work += 0.5 * (previous + t) * (1.1 * dc / n);
+      previous = t;
+    }
+  EXPECT_DOUBLE_EQ(s.damage, 1.0);
+  EXPECT_DOUBLE_EQ(previous, 0.0);
+  const double loading =
+    4.0 / 3 * p.tensile_strength * p.tensile_strength / p.normal_stiffness;
+  EXPECT_NEAR(loading / p.mode_one_energy, 1.08, 0.01);
+  EXPECT_NEAR(work, p.mode_one_energy + loading, 1e-4 * p.mode_one_energy);
+}
+
 TEST(CohesivePoint, PureModeTwoUnderCompressionAndResidualFriction)
 {
   const auto   p     = cohesive();
