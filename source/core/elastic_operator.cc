@@ -1,4 +1,3 @@
-#include <fracas/core/compliance_correction.h>
 #include <fracas/core/constant_strain.h>
 #include <fracas/core/elastic_operator.h>
 

@@ -28,8 +28,9 @@ namespace fracas::core
    * uniform stress; the residual is second order in the springs' compliance).
    *
    * Returns, per owned cell, the plane-strain stiffness in Voigt form (xx,
-   * yy, engineering xy) as its 6 upper entries C00 C01 C02 C11 C12 C22 [Pa].
-   * Throws base::InputError naming @p parameter if a cell's springs are
+   * yy, engineering xy) as its 6 upper entries C00 C01 C02 C11 C12 C22 [Pa],
+   * the form core::voigt_stress() reads.
+   * Throws fracas::InputError naming @p parameter if a cell's springs are
    * softer than the cell itself (C^-1 - S_add not positive definite), or
    * leave less than @p smallest_fraction of an eigenvalue of C^-1.
    */
@@ -40,15 +41,6 @@ namespace fracas::core
                                  const SpringStiffness &springs,
                                  const std::string     &parameter,
                                  double smallest_fraction = 0.1);
-
-  /// sigma = C e for a stiffness in the form above (6 upper entries).
-  inline void
-  voigt_stress(const double *C, const double e[3], double s[3])
-  {
-    s[0] = C[0] * e[0] + C[1] * e[1] + C[2] * e[2];
-    s[1] = C[1] * e[0] + C[3] * e[1] + C[4] * e[2];
-    s[2] = C[2] * e[0] + C[4] * e[1] + C[5] * e[2];
-  }
 } // namespace fracas::core
 
 #endif

@@ -31,6 +31,17 @@ namespace fracas::core
     s[1] = lambda * (e[0] + e[1]) + 2 * mu * e[1];
     s[2] = mu * e[2];
   }
+
+  /// Stress (xx, yy, xy) of a strain (xx, yy, engineering xy) for a general
+  /// plane-strain stiffness C given by its 6 upper Voigt entries C00 C01 C02
+  /// C11 C12 C22 (a cell's own stiffness, see compliance_correction.h).
+  inline void
+  voigt_stress(const double *C, const double e[3], double s[3])
+  {
+    s[0] = C[0] * e[0] + C[1] * e[1] + C[2] * e[2];
+    s[1] = C[1] * e[0] + C[3] * e[1] + C[4] * e[2];
+    s[2] = C[2] * e[0] + C[4] * e[1] + C[5] * e[2];
+  }
 } // namespace fracas::core
 
 #endif
