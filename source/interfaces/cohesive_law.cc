@@ -114,10 +114,15 @@ namespace fracas::interfaces
     std::size_t
     streamed_bytes() const override
     {
-      // Per interface: cells, nodes, normal, size; per point: geometry
-      // (s, weight), the frame's 4 tractions, 6 state values.
-      return std::size_t(setup.batch.size()) * (8 + 4 + 2 * 8 + 8) +
-             points->n() * (8 + 4 * 8 + 6 * 8);
+      // Per interface: cells, nodes, normal, length, stiffness; per point as
+      // the shortcut (linear_interface) streams a pristine point: its flag, the
+      // initial tractions unless the stress is uniform, the dashpot's last jump
+      // (read and written) if it acts. (A point off the shortcut also streams
+      // its state and the frame's tractions.)
+      const std::size_t per_point =
+        1 + (uniform_stress ? 0 : 2 * 8) + (dashpot_jump.empty() ? 0 : 4 * 8);
+      return std::size_t(setup.batch.size()) * (8 + 4 + 2 * 8 + 8 + 8) +
+             points->n() * per_point;
     }
 
     // The point-law contract (see PointLaw).
@@ -144,6 +149,8 @@ namespace fracas::interfaces
                               return c.damage_delay > 0;
                             });
       largest_opening.assign(delayed ? n : 0, 0.0);
+      pristine.assign(n, 1);
+      check_uniform_stress();
       add_field(Field::damage, &damage);
       add_field(Field::damage_type, &damage_type);
       add_field(Field::activation_time, &activation);
@@ -171,6 +178,8 @@ namespace fracas::interfaces
              {"dashpot_jump", &dashpot_jump},
              {"largest_opening", &largest_opening}})
         archive.io_fixed(name, *values);
+      for (std::size_t p = 0; p < pristine.size(); ++p)
+        update_pristine(p);
     }
 
     std::array<double, 2>
@@ -200,7 +209,154 @@ namespace fracas::interfaces
       return t;
     }
 
+    /**
+     * The whole-interface shortcut of run_point_loop: if every point of
+     * interface i (the batch's b-th) is pristine, in compression and sticks
+     * (the fast path of cohesion()), it applies the interface's forces with
+     * the per-point loop's arithmetic, bit for bit, but without the state
+     * reads (a byte per point says pristine; under a uniform initial stress
+     * the initial tractions come from the normal), without the frame's
+     * writes when there is no accounting, and with one read and one write
+     * of each of the 8 node forces per interface instead of one per point.
+     * Returns false (nothing changed) if a point is not on that branch.
+     */
+    template <bool energy>
+    bool
+    linear_interface(const std::uint32_t  i,
+                     const std::size_t    b,
+                     const InterfaceJump &jump,
+                     double              *force_minus,
+                     double              *force_plus)
+    {
+      const unsigned int nq = points->n_per_interface;
+      const double       k = stiffness[b], nx = jump.nx, ny = jump.ny;
+      const double       tx = ny, ty = -nx;
+      double             j[2][2], opening[2], slip[2], normal[2], shear[2];
+      // Under a uniform initial stress the initial tractions follow from the
+      // normal (the frame's arrays are not read).
+      double sigma_n0 = 0, tau0 = 0;
+      if (uniform_stress)
+        initial_tractions(nx, ny, sigma_n0, tau0);
+      for (unsigned int q = 0; q < nq; ++q)
+        {
+          const std::size_t p = b * nq + q;
+          if (!pristine[p])
+            return false;
+          const double s = points->s[q];
+          j[q][0]        = (1 - s) * jump.ja[0] + s * jump.jb[0];
+          j[q][1]        = (1 - s) * jump.ja[1] + s * jump.jb[1];
+          opening[q]     = j[q][0] * nx + j[q][1] * ny;
+          slip[q]        = j[q][0] * tx + j[q][1] * ty;
+          normal[q] =
+            (uniform_stress ? sigma_n0 : frame.sigma_n0[p]) + k * opening[q];
+          if (!(normal[q] < 0))
+            return false;
+          shear[q] = (uniform_stress ? tau0 : frame.tau0[p]) + k * slip[q];
+          const laws::CohesiveParameters &c = parameters(p);
+          if (!(std::abs(shear[q]) <=
+                c.shear_strength - c.static_friction * normal[q]))
+            return false;
+        }
+      // The forces as run_point_loop forms them, point after point, but each
+      // node's sum kept in a register and stored once (the same additions
+      // in the same order: bit for bit the per-point loop's).
+      const double        length = setup.data->interfaces.length[i];
+      const std::uint8_t *nodes  = jump.nodes;
+      double             *f[8]   = {&force_minus[2 * nodes[0]],
+                                    &force_minus[2 * nodes[0] + 1],
+                                    &force_minus[2 * nodes[1]],
+                                    &force_minus[2 * nodes[1] + 1],
+                                    &force_plus[2 * nodes[2]],
+                                    &force_plus[2 * nodes[2] + 1],
+                                    &force_plus[2 * nodes[3]],
+                                    &force_plus[2 * nodes[3] + 1]};
+      double              g[8];
+      for (unsigned int k = 0; k < 8; ++k)
+        g[k] = *f[k];
+      for (unsigned int q = 0; q < nq; ++q)
+        {
+          const std::size_t p = b * nq + q;
+          PointTraction     t{normal[q], shear[q]};
+          if (!dashpot_jump.empty())
+            add_dashpot(p, opening[q], slip[q], t);
+          if constexpr (energy)
+            {
+              account(*ledger,
+                      frame,
+                      p,
+                      {},
+                      points->w[q] * length,
+                      nx,
+                      ny,
+                      j[q][0],
+                      j[q][1],
+                      t);
+              frame.normal[p] = t.normal;
+              frame.shear[p]  = t.shear;
+            }
+          const double dn = t.normal -
+                            (uniform_stress ? sigma_n0 : frame.sigma_n0[p]),
+                       dt = t.shear - (uniform_stress ? tau0 : frame.tau0[p]);
+          // The point's weight as the offline data forms it (w_q L, bit for
+          // bit), from the interface's length: one number per interface.
+          const double s = points->s[q], w = points->w[q] * length;
+          const double fx = w * (dn * nx + dt * tx),
+                       fy = w * (dn * ny + dt * ty);
+          g[0] += (1 - s) * fx;
+          g[1] += (1 - s) * fy;
+          g[2] += s * fx;
+          g[3] += s * fy;
+          g[4] -= (1 - s) * fx;
+          g[5] -= (1 - s) * fy;
+          g[6] -= s * fx;
+          g[7] -= s * fy;
+        }
+      for (unsigned int k = 0; k < 8; ++k)
+        *f[k] = g[k];
+      return true;
+    }
+
+    /// The frame's last tractions are read by the energy accounts only
+    /// (run_point_loop keeps them with accounting).
+    static constexpr bool tractions_only_for_accounting = true;
+
   private:
+    /// sigma0 . n in the edge frame under the uniform initial stress, as
+    /// PointLaw::initialize forms it [Pa].
+    void
+    initial_tractions(const double nx,
+                      const double ny,
+                      double      &sigma_n0,
+                      double      &tau0) const
+    {
+      const auto txn =
+        core::InitialStressField::traction(uniform_sigma0, nx, ny);
+      sigma_n0 = txn[0] * nx + txn[1] * ny;
+      tau0     = txn[0] * ny - txn[1] * nx;
+    }
+
+    /// Uses the uniform initial stress in the shortcut only if it gives
+    /// every point's initial tractions bit for bit.
+    void
+    check_uniform_stress()
+    {
+      uniform_stress = setup.initial_stress->uniform();
+      if (!uniform_stress)
+        return;
+      uniform_sigma0             = setup.initial_stress->reference();
+      const core::Interfaces &in = setup.data->interfaces;
+      const unsigned int      nq = points->n_per_interface;
+      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+        for (unsigned int q = 0; q < nq; ++q)
+          {
+            const std::size_t p = (i - setup.batch.begin) * nq + q;
+            double            sn, t0;
+            initial_tractions(in.normal[2 * i], in.normal[2 * i + 1], sn, t0);
+            uniform_stress =
+              uniform_stress && sn == frame.sigma_n0[p] && t0 == frame.tau0[p];
+          }
+    }
+
     /// The cohesive law's traction at point p.
     template <bool energy>
     PointTraction
@@ -211,11 +367,10 @@ namespace fracas::interfaces
              energy::WorkIncrement &work)
     {
       const double k = stiffness[b];
-      // Fast path: an intact point (D = 0 means no plastic slip and no
+      // Fast path: a pristine point (D = 0 means no plastic slip and no
       // weakening yet; with the delay D may lag a static damage) in
       // compression that sticks changes no state.
-      if (damage[p] == 0 &&
-          (!delayed || (damage_one[p] == 0 && damage_two[p] == 0)))
+      if (pristine[p])
         {
           const double normal = frame.sigma_n0[p] + k * opening;
           if (normal < 0)
@@ -228,6 +383,15 @@ namespace fracas::interfaces
             }
         }
       return general_point<energy>(p, k, opening, slip, work);
+    }
+
+    /// The fast path's condition on the state: no damage and no plastic
+    /// slip or weakening (with the delay: no static damage either).
+    void
+    update_pristine(const std::size_t p)
+    {
+      pristine[p] = damage[p] == 0 &&
+                    (!delayed || (damage_one[p] == 0 && damage_two[p] == 0));
     }
 
     /**
@@ -293,6 +457,7 @@ namespace fracas::interfaces
         largest_opening[p] = state.largest_opening;
       opening_out[p] = opening;
       slip_out[p]    = state.plastic_slip;
+      update_pristine(p);
       if constexpr (energy)
         {
           work.mode_one = t.mode_one;
@@ -379,6 +544,11 @@ namespace fracas::interfaces
     // With the rate-limited cohesion only: the largest opening per point.
     bool                delayed = false;
     std::vector<double> largest_opening;
+    // Per point: 1 while the fast path's condition on the state holds.
+    std::vector<std::uint8_t> pristine;
+    // The initial stress, if uniform and used by linear_interface().
+    bool                             uniform_stress = false;
+    core::InitialStressField::Tensor uniform_sigma0 = {{0, 0, 0}};
   };
 
   FRACAS_REGISTER_BREAKABLE_LAW(

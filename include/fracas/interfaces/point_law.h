@@ -26,6 +26,16 @@ namespace fracas::interfaces
     double dashpot_shear  = 0;
   };
 
+  /// What the point loop knows of one interface before its points: its
+  /// local nodes (minus a, b, plus a, b), normal, and the jumps at its ends
+  /// a and b (x, y) [m].
+  struct InterfaceJump
+  {
+    const std::uint8_t *nodes;
+    double              nx, ny;
+    const double       *ja, *jb;
+  };
+
   /**
    * What the point loop keeps per point of a batch (structure of arrays):
    * the initial tractions and the tractions of the last evaluation, and
@@ -78,8 +88,49 @@ namespace fracas::interfaces
    * point), (p the point, b the interface within the batch), applies the change
    * of traction T - T0 to both cells' nodes with the edge's shape functions,
    * and, if @p energy, adds the point function's typed work increments and
-   * the leapfrog energy identity's works to @p ledger.
+   * the leapfrog energy identity's works to @p ledger. A law with the
+   * shortcut law.linear_interface<energy>(i, b, jump, force_minus,
+   * force_plus) may take a whole interface first: where every point of it
+   * is on the law's linear branch T = T0 + k [u] (an intact point that
+   * sticks), it applies the interface's forces itself, as one spring k [u]
+   * integrated with the points (and its point-wise extras: dashpot, energy),
+   * and returns true; else false, having changed nothing.
    */
+  /// Whether a point law has the whole-interface shortcut
+  /// linear_interface<energy>() (see run_point_loop).
+  template <typename Law, typename = void>
+  struct has_linear_interface : std::false_type
+  {};
+  template <typename Law>
+  struct has_linear_interface<
+    Law,
+    std::void_t<decltype(std::declval<Law &>().template linear_interface<false>(
+      std::uint32_t(),
+      std::size_t(),
+      std::declval<const InterfaceJump &>(),
+      std::declval<double *>(),
+      std::declval<double *>()))>> : std::true_type
+  {};
+
+  /// Whether a law reads the frame's last tractions only for the energy
+  /// accounts (Law::tractions_only_for_accounting; default false): without
+  /// accounting the loop then does not keep them.
+  template <typename Law, typename = void>
+  struct keeps_tractions_for_accounting_only : std::false_type
+  {};
+  template <typename Law>
+  struct keeps_tractions_for_accounting_only<
+    Law,
+    std::void_t<decltype(Law::tractions_only_for_accounting)>>
+    : std::bool_constant<Law::tractions_only_for_accounting>
+  {};
+  template <typename Law>
+  constexpr bool
+  tractions_only_for_accounting()
+  {
+    return keeps_tractions_for_accounting_only<Law>::value;
+  }
+
   template <bool energy, typename Law>
   inline void
   run_point_loop(const core::OfflineData   &data,
@@ -107,6 +158,10 @@ namespace fracas::interfaces
         const double        jb[2] = {u[pl + 2 * nodes[3]] - u[m + 2 * nodes[1]],
                                      u[pl + 2 * nodes[3] + 1] -
                                        u[m + 2 * nodes[1] + 1]};
+        if constexpr (has_linear_interface<Law>::value)
+          if (law.template linear_interface<energy>(
+                i, b, {nodes, nx, ny, ja, jb}, force + m, force + pl))
+            continue;
         for (unsigned int q = 0; q < nq; ++q)
           {
             const std::size_t p  = b * nq + q;
@@ -124,8 +179,11 @@ namespace fracas::interfaces
                          fy = w * (dn * ny + dt * ty);
             if constexpr (energy)
               account(*ledger, frame, p, increment, w, nx, ny, jx, jy, t);
-            frame.normal[p] = t.normal;
-            frame.shear[p]  = t.shear;
+            if constexpr (energy || !tractions_only_for_accounting<Law>())
+              {
+                frame.normal[p] = t.normal;
+                frame.shear[p]  = t.shear;
+              }
             force[m + 2 * nodes[0]] += (1 - s) * fx;
             force[m + 2 * nodes[0] + 1] += (1 - s) * fy;
             force[m + 2 * nodes[1]] += s * fx;
@@ -483,11 +541,14 @@ namespace fracas::interfaces
     declared_fields() const override
     {
       FieldSet set;
-      for (const Field f : {Field::normal_traction,
-                            Field::shear_traction,
-                            Field::initial_normal_traction,
-                            Field::initial_shear_traction})
+      for (const Field f :
+           {Field::initial_normal_traction, Field::initial_shear_traction})
         set.add(f);
+      for (const Field f : {Field::normal_traction, Field::shear_traction})
+        if (tractions_only_for_accounting<Derived>())
+          set.add_with_accounting(f);
+        else
+          set.add(f);
       set.add_with_accounting(Field::dissipated);
       derived().declare_law_fields(set);
       return set;
