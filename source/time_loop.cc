@@ -194,6 +194,7 @@ namespace fracas
                              integrator->displacement(),
                              integrator->initial_velocity());
     integrator->initialize();
+    interfaces.bring_accounts_up_to_date();
     postprocessors.initialize(*view);
   }
 
@@ -374,6 +375,7 @@ namespace fracas
     std::string line;
     {
       TimerOutput::Scope scope(*timer, "output");
+      interfaces.bring_accounts_up_to_date();
       line = postprocessors.execute(*view);
     }
     // Progress: wall time so far and the estimated time to the end.
@@ -459,6 +461,7 @@ namespace fracas
               break;
           }
         const double loop_seconds = wall_clock() - loop_wall_start;
+        interfaces.bring_accounts_up_to_date();
         postprocessors.finalize(*view);
         print_figures(loop_seconds);
         pcout << std::setprecision(4)

@@ -25,8 +25,9 @@ namespace fracas::energy
         .any();
     previous_jump.assign(2 * n, 0.0);
     previous_dashpot.assign(has_dashpot ? 2 * n : 0, 0.0);
-    work_on_cells = 0;
-    started       = false;
+    work_on_cells       = 0;
+    quiet_work_on_cells = 0;
+    started             = false;
     // Vertex points on S_0 (the fault crossing it): the tie and the fault
     // traction move force between the copies inside and outside V_0, so
     // their work on the inside copies is work through S_0; the point itself

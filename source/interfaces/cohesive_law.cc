@@ -151,6 +151,7 @@ namespace fracas::interfaces
       largest_opening.assign(delayed ? n : 0, 0.0);
       pristine.assign(n, 1);
       check_uniform_stress();
+      initialize_quiet_points();
       add_field(Field::damage, &damage);
       add_field(Field::damage_type, &damage_type);
       add_field(Field::activation_time, &activation);
@@ -178,6 +179,7 @@ namespace fracas::interfaces
              {"dashpot_jump", &dashpot_jump},
              {"largest_opening", &largest_opening}})
         archive.io_fixed(name, *values);
+      archive.io_fixed("quiet", quiet);
       for (std::size_t p = 0; p < pristine.size(); ++p)
         update_pristine(p);
     }
@@ -203,6 +205,9 @@ namespace fracas::interfaces
           const double           slip,
           energy::WorkIncrement &work)
     {
+      if constexpr (energy)
+        if (quiet[p])
+          wake(p, b);
       PointTraction t = cohesion<energy>(p, b, opening, slip, work);
       if (!dashpot_jump.empty())
         add_dashpot(p, opening, slip, t);
@@ -281,18 +286,34 @@ namespace fracas::interfaces
             add_dashpot(p, opening[q], slip[q], t);
           if constexpr (energy)
             {
-              account(*ledger,
-                      frame,
-                      p,
-                      {},
-                      points->w[q] * length,
-                      nx,
-                      ny,
-                      j[q][0],
-                      j[q][1],
-                      t);
-              frame.normal[p] = t.normal;
-              frame.shear[p]  = t.shear;
+              // (A quiet point whose first evaluation is at a nonzero jump
+              // keeps the trapezoidal accounts from there on.)
+              if (quiet[p] && !ledger->evaluated() &&
+                  (j[q][0] != 0 || j[q][1] != 0))
+                quiet[p] = 0;
+              if (quiet[p])
+                ledger->account_quiet(p,
+                                      j[q][0],
+                                      j[q][1],
+                                      nx,
+                                      ny,
+                                      t.dashpot_normal,
+                                      t.dashpot_shear);
+              else
+                {
+                  account(*ledger,
+                          frame,
+                          p,
+                          {},
+                          points->w[q] * length,
+                          nx,
+                          ny,
+                          j[q][0],
+                          j[q][1],
+                          t);
+                  frame.normal[p] = t.normal;
+                  frame.shear[p]  = t.shear;
+                }
             }
           const double dn = t.normal -
                             (uniform_stress ? sigma_n0 : frame.sigma_n0[p]),
@@ -320,7 +341,78 @@ namespace fracas::interfaces
     /// (run_point_loop keeps them with accounting).
     static constexpr bool tractions_only_for_accounting = true;
 
+    /// The quiet points' W, frame tractions and work on the cells, in
+    /// closed form at their last jumps.
+    void
+    bring_accounts_up_to_date() override
+    {
+      if (!ledger)
+        return;
+      double             cells = 0;
+      const unsigned int nq    = points->n_per_interface;
+      for (std::size_t p = 0; p < quiet.size(); ++p)
+        if (quiet[p])
+          cells += write_closed_form(p, p / nq);
+      ledger->set_quiet_work_on_cells(cells);
+    }
+
   private:
+    /**
+     * Quiet points (with accounting; see energy::PointLedger::account_quiet):
+     * every point but those of the S_0 edges (whose traction change the
+     * budget reads every step), until it leaves the linear branch.
+     */
+    void
+    initialize_quiet_points()
+    {
+      quiet.assign(setup.ledger ? points->n() : 0, 1);
+      if (quiet.empty())
+        return;
+      const unsigned int nq = points->n_per_interface;
+      for (const std::uint32_t i : setup.data->interfaces.energy_surface)
+        if (i >= setup.batch.begin && i < setup.batch.end)
+          for (unsigned int q = 0; q < nq; ++q)
+            quiet[(i - setup.batch.begin) * nq + q] = 0;
+    }
+
+    /**
+     * A quiet point's accounts at its last evaluation, in closed form: with
+     * T = T0 + k [u] + T_d since a zero jump, W = T0 . [u] + k/2 |[u]|^2 +
+     * W_d (the dashpot's work) and the work on the cells -w (k/2 |[u]|^2 +
+     * W_d); the frame's tractions T0 + k [u] + T_d, as the loop formed them.
+     * Returns the point's work on the cells if it is reported here (else 0)
+     * [J/m].
+     */
+    double
+    write_closed_form(const std::size_t p, const std::size_t b)
+    {
+      const auto   last = ledger->last_evaluation(p);
+      const double nx = points->nx[p], ny = points->ny[p], tx = ny, ty = -nx;
+      const double opening      = last[0] * nx + last[1] * ny,
+                   slip         = last[0] * tx + last[1] * ty;
+      const double k            = stiffness[b];
+      frame.normal[p]           = frame.sigma_n0[p] + k * opening + last[2];
+      frame.shear[p]            = frame.tau0[p] + k * slip + last[3];
+      const double spring       = 0.5 * k * (opening * opening + slip * slip);
+      const double dashpot_work = ledger->value(energy::Term::dashpot, p);
+      ledger->set_value(energy::Term::work,
+                        p,
+                        frame.sigma_n0[p] * opening + frame.tau0[p] * slip +
+                          spring + dashpot_work);
+      return points->reported[p] ?
+               -points->weight[p] * (spring + dashpot_work) :
+               0.0;
+    }
+
+    /// A quiet point leaves the linear branch: its closed-form accounts
+    /// become the running ones.
+    void
+    wake(const std::size_t p, const std::size_t b)
+    {
+      ledger->add_work_on_cells(write_closed_form(p, b));
+      quiet[p] = 0;
+    }
+
     /// sigma0 . n in the edge frame under the uniform initial stress, as
     /// PointLaw::initialize forms it [Pa].
     void
@@ -546,6 +638,9 @@ namespace fracas::interfaces
     std::vector<double> largest_opening;
     // Per point: 1 while the fast path's condition on the state holds.
     std::vector<std::uint8_t> pristine;
+    // Per point, with accounting: 1 while its W and work on the cells are
+    // kept in closed form (see bring_accounts_up_to_date()).
+    std::vector<std::uint8_t> quiet;
     // The initial stress, if uniform and used by linear_interface().
     bool                             uniform_stress = false;
     core::InitialStressField::Tensor uniform_sigma0 = {{0, 0, 0}};

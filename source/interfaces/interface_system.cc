@@ -383,6 +383,14 @@ namespace fracas::interfaces
         }
   }
 
+  void
+  InterfaceSystem::bring_accounts_up_to_date()
+  {
+    for (auto &l : laws)
+      if (l)
+        l->bring_accounts_up_to_date();
+  }
+
   std::size_t
   InterfaceSystem::streamed_bytes() const
   {

@@ -159,6 +159,88 @@ namespace fracas::energy
         }
     }
 
+    /**
+     * One evaluation of a quiet point p: a point its law keeps on a linear
+     * branch T = T0 + k [u] (plus its dashpot) since its first evaluation,
+     * at zero jump. Only the dashpot's work and the leapfrog memory (last
+     * jump, last dashpot traction) are formed; W and the work on the cells
+     * telescope to closed forms in the last jump, which the law writes when
+     * they are read (set_value(), add_work_on_cells(),
+     * set_quiet_work_on_cells()) and when the point leaves the branch.
+     */
+    void
+    account_quiet(const std::size_t p,
+                  const double      jx,
+                  const double      jy,
+                  const double      nx,
+                  const double      ny,
+                  const double      dashpot_normal,
+                  const double      dashpot_shear)
+    {
+      if (has_dashpot)
+        {
+          double *D = &previous_dashpot[2 * p];
+          if (started)
+            {
+              const double djx = jx - previous_jump[2 * p],
+                           djy = jy - previous_jump[2 * p + 1];
+              per_point[unsigned(Term::dashpot)][p] +=
+                0.5 * ((D[0] + dashpot_normal) * (djx * nx + djy * ny) +
+                       (D[1] + dashpot_shear) * (djx * ny - djy * nx));
+            }
+          D[0] = dashpot_normal;
+          D[1] = dashpot_shear;
+        }
+      previous_jump[2 * p]     = jx;
+      previous_jump[2 * p + 1] = jy;
+    }
+
+    /// True after the first evaluation.
+    bool
+    evaluated() const
+    {
+      return started;
+    }
+
+    /// Point p's last jump (x, y) [m] and last dashpot traction (normal,
+    /// shear; zero without the dashpot) [Pa].
+    std::array<double, 4>
+    last_evaluation(const std::size_t p) const
+    {
+      return {{previous_jump[2 * p],
+               previous_jump[2 * p + 1],
+               has_dashpot ? previous_dashpot[2 * p] : 0.0,
+               has_dashpot ? previous_dashpot[2 * p + 1] : 0.0}};
+    }
+
+    /// Term t at point p (0 if the term is not kept) [J/m^2].
+    double
+    value(const Term t, const std::size_t p) const
+    {
+      return has(t) ? per_point[unsigned(t)][p] : 0.0;
+    }
+
+    void
+    set_value(const Term t, const std::size_t p, const double v)
+    {
+      per_point[unsigned(t)][p] = v;
+    }
+
+    /// Adds to the work of the traction change on the cells [J/m].
+    void
+    add_work_on_cells(const double w)
+    {
+      work_on_cells += w;
+    }
+
+    /// The quiet points' part of the work on the cells, in closed form at
+    /// their last jumps (replaced at each call) [J/m].
+    void
+    set_quiet_work_on_cells(const double w)
+    {
+      quiet_work_on_cells = w;
+    }
+
     /// Node copy c's S_0 slot (no_slot: inside-copy bookkeeping not needed).
     std::uint32_t
     surface_slot(const std::uint32_t c) const
@@ -192,7 +274,7 @@ namespace fracas::energy
     double
     work_on_bulk() const
     {
-      return work_on_cells;
+      return work_on_cells + quiet_work_on_cells;
     }
 
     /**
@@ -269,8 +351,9 @@ namespace fracas::energy
     bool                                     has_dashpot   = false;
     std::array<std::vector<double>, n_terms> per_point;
     std::vector<double>                      previous_jump, previous_dashpot;
-    double                                   work_on_cells = 0;
-    bool                                     started       = false;
+    double                                   work_on_cells       = 0;
+    double                                   quiet_work_on_cells = 0;
+    bool                                     started             = false;
     // Vertex points on S_0: per node copy its slot, per slot the previous
     // force change and displacement (x, y each); the points on S_0.
     std::vector<std::uint32_t> slots;

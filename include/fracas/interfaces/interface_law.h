@@ -164,6 +164,16 @@ namespace fracas::interfaces
     }
 
     /**
+     * With accounting: brings the per-point accounts that a law keeps in
+     * closed form (quiet points, energy::PointLedger::account_quiet) up to
+     * date, before anything reads them (the time loop calls it before the
+     * postprocessors run). Default: nothing to do.
+     */
+    virtual void
+    bring_accounts_up_to_date()
+    {}
+
+    /**
      * The points of interface i at which traction_change() is defined: their
      * number, positions s from end a and the length each stands for [m]
      * (the class's edge quadrature; not for vertex points).

@@ -101,6 +101,10 @@ namespace fracas::interfaces
     std::size_t
     streamed_bytes() const override;
 
+    /// Every law's InterfaceLaw::bring_accounts_up_to_date().
+    void
+    bring_accounts_up_to_date();
+
     /// The law of a class, or nullptr if the class has none (glue always has
     /// one).
     const InterfaceLaw *
