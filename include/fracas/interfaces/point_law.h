@@ -80,22 +80,6 @@ namespace fracas::interfaces
                     frame.shear[p]});
   }
 
-  /**
-   * The one loop of every point law over a batch: forms the jump at each
-   * integration point in the edge frame (opening along n, slip along
-   * t = (n_y, -n_x)), calls the law's point function
-   * law.point<energy>(p, b, opening, slip) (inlined: no virtual call per
-   * point), (p the point, b the interface within the batch), applies the change
-   * of traction T - T0 to both cells' nodes with the edge's shape functions,
-   * and, if @p energy, adds the point function's typed work increments and
-   * the leapfrog energy identity's works to @p ledger. A law with the
-   * shortcut law.linear_interface<energy>(i, b, jump, force_minus,
-   * force_plus) may take a whole interface first: where every point of it
-   * is on the law's linear branch T = T0 + k [u] (an intact point that
-   * sticks), it applies the interface's forces itself, as one spring k [u]
-   * integrated with the points (and its point-wise extras: dashpot, energy),
-   * and returns true; else false, having changed nothing.
-   */
   /// Whether a point law has the whole-interface shortcut
   /// linear_interface<energy>() (see run_point_loop).
   template <typename Law, typename = void>
@@ -131,6 +115,22 @@ namespace fracas::interfaces
     return keeps_tractions_for_accounting_only<Law>::value;
   }
 
+  /**
+   * The one loop of every point law over a batch: forms the jump at each
+   * integration point in the edge frame (opening along n, slip along
+   * t = (n_y, -n_x)), calls the law's point function
+   * law.point<energy>(p, b, opening, slip) (inlined: no virtual call per
+   * point), (p the point, b the interface within the batch), applies the change
+   * of traction T - T0 to both cells' nodes with the edge's shape functions,
+   * and, if @p energy, adds the point function's typed work increments and
+   * the leapfrog energy identity's works to @p ledger. A law with the
+   * shortcut law.linear_interface<energy>(i, b, jump, force_minus,
+   * force_plus) may take a whole interface first: where every point of it
+   * is on the law's linear branch T = T0 + k [u] (an intact point that
+   * sticks), it applies the interface's forces itself, as one spring k [u]
+   * integrated with the points (and its point-wise extras: dashpot, energy),
+   * and returns true; else false, having changed nothing.
+   */
   template <bool energy, typename Law>
   inline void
   run_point_loop(const core::OfflineData   &data,
