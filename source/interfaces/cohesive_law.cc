@@ -254,12 +254,8 @@ namespace fracas::interfaces
           slip[q]        = j[q][0] * tx + j[q][1] * ty;
           normal[q] =
             (uniform_stress ? sigma_n0 : frame.sigma_n0[p]) + k * opening[q];
-          if (!(normal[q] < 0))
-            return false;
           shear[q] = (uniform_stress ? tau0 : frame.tau0[p]) + k * slip[q];
-          const laws::CohesiveParameters &c = parameters(p);
-          if (!(std::abs(shear[q]) <=
-                c.shear_strength - c.static_friction * normal[q]))
+          if (!sticks_in_compression(p, normal[q], shear[q]))
             return false;
         }
       // The forces as run_point_loop forms them, point after point, but each
@@ -464,17 +460,26 @@ namespace fracas::interfaces
       // compression that sticks changes no state.
       if (pristine[p])
         {
-          const double normal = frame.sigma_n0[p] + k * opening;
-          if (normal < 0)
-            {
-              const double                    shear = frame.tau0[p] + k * slip;
-              const laws::CohesiveParameters &c     = parameters(p);
-              if (std::abs(shear) <=
-                  c.shear_strength - c.static_friction * normal)
-                return {normal, shear};
-            }
+          const double normal = frame.sigma_n0[p] + k * opening,
+                       shear  = frame.tau0[p] + k * slip;
+          if (sticks_in_compression(p, normal, shear))
+            return {normal, shear};
         }
       return general_point<energy>(p, k, opening, slip, work);
+    }
+
+    /// The fast path's condition on the elastic tractions of a pristine
+    /// point: in compression and within its intact strength C_II^p + f_s
+    /// |sigma_n|.
+    bool
+    sticks_in_compression(const std::size_t p,
+                          const double      normal,
+                          const double      shear) const
+    {
+      if (!(normal < 0))
+        return false;
+      const laws::CohesiveParameters &c = parameters(p);
+      return std::abs(shear) <= c.shear_strength - c.static_friction * normal;
     }
 
     /// The fast path's condition on the state: no damage and no plastic

@@ -108,12 +108,6 @@ namespace fracas::interfaces
     std::void_t<decltype(Law::tractions_only_for_accounting)>>
     : std::bool_constant<Law::tractions_only_for_accounting>
   {};
-  template <typename Law>
-  constexpr bool
-  tractions_only_for_accounting()
-  {
-    return keeps_tractions_for_accounting_only<Law>::value;
-  }
 
   /**
    * The one loop of every point law over a batch: forms the jump at each
@@ -179,7 +173,8 @@ namespace fracas::interfaces
                          fy = w * (dn * ny + dt * ty);
             if constexpr (energy)
               account(*ledger, frame, p, increment, w, nx, ny, jx, jy, t);
-            if constexpr (energy || !tractions_only_for_accounting<Law>())
+            if constexpr (energy ||
+                          !keeps_tractions_for_accounting_only<Law>::value)
               {
                 frame.normal[p] = t.normal;
                 frame.shear[p]  = t.shear;
@@ -545,7 +540,7 @@ namespace fracas::interfaces
            {Field::initial_normal_traction, Field::initial_shear_traction})
         set.add(f);
       for (const Field f : {Field::normal_traction, Field::shear_traction})
-        if (tractions_only_for_accounting<Derived>())
+        if (keeps_tractions_for_accounting_only<Derived>::value)
           set.add_with_accounting(f);
         else
           set.add(f);
