@@ -467,6 +467,7 @@ namespace fracas
         pcout << std::setprecision(4)
               << "Time steps: " << integrator->step_number() - start_step
               << " in " << step_seconds << " s wall (rank 0)\n";
+        print_load_balance();
         if (stopped_by != 0)
           pcout << "Stopped by signal " << stopped_by
                 << " at t = " << integrator->time() << " s (step "
@@ -597,6 +598,24 @@ namespace fracas
     pcout << std::setprecision(6) << "Restarted from " << restart_file
           << " at t = " << integrator->time() << " s (step "
           << integrator->step_number() << ")" << std::endl;
+  }
+
+  void
+  TimeLoop::print_load_balance() const
+  {
+    const auto &phases = integrator->phase_seconds();
+    const auto  range  = [&](const double x) {
+      const auto m = Utilities::MPI::min_max_avg(x, comm);
+      std::ostringstream out;
+      out << std::setprecision(4) << m.min << " / " << m.max;
+      return out.str();
+    };
+    const std::string cells = range(phases.cells),
+                      wait  = range(phases.ghost_wait),
+                      other = range(phases.couplings);
+    pcout << "Stepping per rank (s wall, min / max over ranks): cells "
+          << cells << ", wait for ghosts " << wait << ", couplings " << other
+          << "\n";
   }
 
   void

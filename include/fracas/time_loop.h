@@ -82,6 +82,11 @@ namespace fracas
     output();
     void
     print_figures(double loop_seconds) const;
+    /// The cell pass, the wait for ghosts and the couplings' time, min and
+    /// max over the ranks: a partition that balances cells but not the
+    /// interface work shows as a long wait on the lighter rank.
+    void
+    print_load_balance() const;
     /// Every 16 steps: whether a stop signal reached any rank (then
     /// stopped_by is set) and whether the wall-time checkpoint is due (rank
     /// 0's clock), agreed over the ranks.

@@ -2,6 +2,7 @@
 #include <fracas/core/time_integrator.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -331,11 +332,20 @@ namespace fracas::core
                        cell_stress);
     };
     // The cells other ranks need first, then the rest while their u travels.
+    const auto clock = std::chrono::steady_clock::now;
+    const auto t0    = clock();
     advance(0, data.cells.n_send);
     exchange.start(u.data());
     advance(data.cells.n_send, data.cells.n_owned);
+    const auto t1 = clock();
     exchange.finish();
+    const auto t2 = clock();
     add_coupling_forces(time + dt);
+    const auto t3 = clock();
+    using seconds = std::chrono::duration<double>;
+    phases.cells += seconds(t1 - t0).count();
+    phases.ghost_wait += seconds(t2 - t1).count();
+    phases.couplings += seconds(t3 - t2).count();
     v_now_valid = false;
     if (accounting)
       {

@@ -170,6 +170,19 @@ namespace fracas::core
     EnergyAccount
     energy_account() const;
 
+    /// Where this rank's stepping went so far [s wall]: the cell pass, the
+    /// wait for the ghosts' displacements, the couplings (interfaces,
+    /// boundaries, source). The load balance compares them across ranks.
+    struct PhaseSeconds
+    {
+      double cells = 0, ghost_wait = 0, couplings = 0;
+    };
+    const PhaseSeconds &
+    phase_seconds() const
+    {
+      return phases;
+    }
+
     /// Nodal mass per cell, rho A / 3 (owned and ghost cells) [kg/m].
     const std::vector<double> &
     nodal_mass() const
@@ -253,6 +266,7 @@ namespace fracas::core
       dashpot_v_next; ///< v_n, v_n+1 at the dashpot nodes (accounting)
     mutable std::vector<double> v_now;
     mutable bool                v_now_valid = false;
+    PhaseSeconds                phases;
   };
 } // namespace fracas::core
 
