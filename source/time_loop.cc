@@ -605,7 +605,7 @@ namespace fracas
   {
     const auto &phases = integrator->phase_seconds();
     const auto  range  = [&](const double x) {
-      const auto m = Utilities::MPI::min_max_avg(x, comm);
+      const auto         m = Utilities::MPI::min_max_avg(x, comm);
       std::ostringstream out;
       out << std::setprecision(4) << m.min << " / " << m.max;
       return out.str();
@@ -613,9 +613,8 @@ namespace fracas
     const std::string cells = range(phases.cells),
                       wait  = range(phases.ghost_wait),
                       other = range(phases.couplings);
-    pcout << "Stepping per rank (s wall, min / max over ranks): cells "
-          << cells << ", wait for ghosts " << wait << ", couplings " << other
-          << "\n";
+    pcout << "Stepping per rank (s wall, min / max over ranks): cells " << cells
+          << ", wait for ghosts " << wait << ", couplings " << other << "\n";
   }
 
   void

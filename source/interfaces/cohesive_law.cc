@@ -120,7 +120,7 @@ namespace fracas::interfaces
       // (read and written) if it acts. (A point off the shortcut also streams
       // its state and the frame's tractions.)
       const std::size_t per_point =
-        1 + (uniform_stress ? 0 : 2 * 8) + (dashpot_jump.empty() ? 0 : 4 * 8);
+        1 + (uniform_stress ? 0 : 2 * 8) + (dashpot_on ? 4 * 8 : 0);
       return std::size_t(setup.batch.size()) * (8 + 4 + 2 * 8 + 8 + 8) +
              points->n() * per_point;
     }
@@ -140,7 +140,9 @@ namespace fracas::interfaces
                       &slip_out})
         v->assign(n, 0.0);
       activation.assign(n, std::numeric_limits<double>::quiet_NaN());
-      dashpot_jump.assign(dashpot[0] > 0 || dashpot[1] > 0 ? 2 * n : 0, 0.0);
+      // With accounting the dashpot's last jump is the ledger's.
+      dashpot_on = dashpot[0] > 0 || dashpot[1] > 0;
+      dashpot_jump.assign(dashpot_on && !setup.ledger ? 2 * n : 0, 0.0);
       stiffness = spring_stiffness(setup, loading_factor);
       evaluate_parameters();
       delayed = std::any_of(per_point.begin(),
@@ -209,8 +211,9 @@ namespace fracas::interfaces
         if (quiet[p])
           wake(p, b);
       PointTraction t = cohesion<energy>(p, b, opening, slip, work);
-      if (!dashpot_jump.empty())
-        add_dashpot(p, opening, slip, t);
+      if (dashpot_on)
+        add_dashpot(
+          p, opening, slip, points->nx[p], points->ny[p], 1 - damage[p], t);
       return t;
     }
 
@@ -278,8 +281,9 @@ namespace fracas::interfaces
         {
           const std::size_t p = b * nq + q;
           PointTraction     t{normal[q], shear[q]};
-          if (!dashpot_jump.empty())
-            add_dashpot(p, opening[q], slip[q], t);
+          // (A pristine point is intact: 1 - D = 1.)
+          if (dashpot_on)
+            add_dashpot(p, opening[q], slip[q], nx, ny, 1.0, t);
           if constexpr (energy)
             {
               // (A quiet point whose first evaluation is at a nonzero jump
@@ -495,22 +499,37 @@ namespace fracas::interfaces
      * The interface dashpot (1 - D) Z [v] added to the traction, [v] =
      * ([u]_n+1 - [u]_n) / dt in the edge frame (0 at the first evaluation);
      * its part of the traction is returned for the ledger (the budget's
-     * E_dashpot, taken out of the point's springs).
+     * E_dashpot, taken out of the point's springs). The last jump is the
+     * ledger's with accounting (turned into the edge frame as the loop turns
+     * the jump: the same numbers), else the law's own copy.
      */
     void
     add_dashpot(const std::size_t p,
                 const double      opening,
                 const double      slip,
+                const double      nx,
+                const double      ny,
+                const double      intact,
                 PointTraction    &t)
     {
-      const double inv_dt     = frame.started ? 1.0 / time_step : 0.0;
-      const double dn         = opening - dashpot_jump[2 * p],
-                   ds         = slip - dashpot_jump[2 * p + 1];
-      dashpot_jump[2 * p]     = opening;
-      dashpot_jump[2 * p + 1] = slip;
-      const double intact     = 1 - damage[p];
-      const double tn         = intact * dashpot[0] * dn * inv_dt,
-                   ts         = intact * dashpot[1] * ds * inv_dt;
+      const double inv_dt = frame.started ? 1.0 / time_step : 0.0;
+      double       dn, ds;
+      if (ledger)
+        {
+          const auto   last = ledger->last_jump(p);
+          const double tx = ny, ty = -nx;
+          dn = opening - (last[0] * nx + last[1] * ny);
+          ds = slip - (last[0] * tx + last[1] * ty);
+        }
+      else
+        {
+          dn                      = opening - dashpot_jump[2 * p];
+          ds                      = slip - dashpot_jump[2 * p + 1];
+          dashpot_jump[2 * p]     = opening;
+          dashpot_jump[2 * p + 1] = slip;
+        }
+      const double tn = intact * dashpot[0] * dn * inv_dt,
+                   ts = intact * dashpot[1] * ds * inv_dt;
       t.normal += tn;
       t.shear += ts;
       t.dashpot_normal = tn;
@@ -635,8 +654,9 @@ namespace fracas::interfaces
       opening_out, slip_out;
     // Per point, when they change:
     std::vector<double> damage_type, activation;
-    // Per point, with the interface dashpot only: the last jump (opening,
-    // slip).
+    // Per point, with the interface dashpot and without accounting: the
+    // last jump (opening, slip); with accounting the ledger keeps it.
+    bool                dashpot_on = false;
     std::vector<double> dashpot_jump;
     // With the rate-limited cohesion only: the largest opening per point.
     bool                delayed = false;

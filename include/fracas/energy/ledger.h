@@ -195,6 +195,13 @@ namespace fracas::energy
       previous_jump[2 * p + 1] = jy;
     }
 
+    /// Point p's last jump (x, y) [m] (zero before the first evaluation).
+    std::array<double, 2>
+    last_jump(const std::size_t p) const
+    {
+      return {{previous_jump[2 * p], previous_jump[2 * p + 1]}};
+    }
+
     /// True after the first evaluation.
     bool
     evaluated() const
