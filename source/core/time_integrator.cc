@@ -1,4 +1,5 @@
 #include <fracas/base/input_error.h>
+#include <fracas/core/node_ties.h>
 #include <fracas/core/time_integrator.h>
 
 #include <algorithm>
@@ -36,6 +37,52 @@ namespace fracas::core
       }
     if (couplings.needs_cell_stress())
       stress.assign(3 * std::size_t(data.cells.n_total()), 0.0);
+    group_tied_dashpots();
+  }
+
+  void
+  TimeIntegrator::group_tied_dashpots()
+  {
+    ties                 = couplings.node_ties();
+    const auto &dashpots = boundary.dashpots();
+    dashpot_tied.assign(dashpots.size(), 0);
+    if (!ties || ties->n_clusters() == 0)
+      return;
+    const auto cluster = ties->cluster_of_nodes(3 * data.cells.n_total());
+    std::vector<std::int64_t> group_of(ties->n_clusters(), -1);
+    for (std::size_t k = 0; k < dashpots.size(); ++k)
+      {
+        const std::int64_t c = cluster[dashpots[k].dof / 2];
+        if (c < 0)
+          continue;
+        if (group_of[c] < 0)
+          {
+            group_of[c] = std::int64_t(tied_dashpots.size());
+            tied_dashpots.push_back({std::uint32_t(c), {0, 0, 0, 0}, {}});
+          }
+        TiedDashpot &g = tied_dashpots[group_of[c]];
+        g.damping.xx += dashpots[k].xx;
+        g.damping.yy += dashpots[k].yy;
+        g.damping.xy += dashpots[k].xy;
+        g.entries.push_back(k);
+        dashpot_tied[k] = 1;
+      }
+  }
+
+  void
+  TimeIntegrator::cluster_sums(const std::uint32_t c,
+                               double              velocity[2],
+                               double              force[2]) const
+  {
+    velocity[0] = velocity[1] = force[0] = force[1] = 0;
+    for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
+      for (unsigned int d = 0; d < 2; ++d)
+        {
+          velocity[d] += ties->mass[k] * v[ties->dof[k] + d];
+          force[d] += f[ties->dof[k] + d];
+        }
+    velocity[0] /= ties->total_mass[c];
+    velocity[1] /= ties->total_mass[c];
   }
 
   namespace
@@ -194,9 +241,13 @@ namespace fracas::core
   {
     // (m + dt/2 C) v_new = (m - dt/2 C) v_old + dt F: replace F by the force
     // that the explicit update turns into this v_new.
-    const double h = 0.5 * dt;
-    for (const auto &d : boundary.dashpots())
+    const double h        = 0.5 * dt;
+    const auto  &dashpots = boundary.dashpots();
+    for (std::size_t k = 0; k < dashpots.size(); ++k)
       {
+        if (dashpot_tied[k])
+          continue;
+        const auto  &d  = dashpots[k];
         const double m  = mass[d.dof / dofs_per_cell];
         const double vx = v[d.dof], vy = v[d.dof + 1];
         const double rx = m * vx - h * (d.xx * vx + d.xy * vy) + dt * f[d.dof];
@@ -206,6 +257,28 @@ namespace fracas::core
         solve_dashpot_node(d, m, h, rx, ry, nx, ny);
         f[d.dof]     = m * (nx - vx) / dt;
         f[d.dof + 1] = m * (ny - vy) / dt;
+      }
+    // A tied cluster: one solve with its mass and its copies' C summed, then
+    // every copy gets the force that gives it the cluster's new velocity.
+    for (const TiedDashpot &g : tied_dashpots)
+      {
+        const std::uint32_t c = g.cluster;
+        const double        M = ties->total_mass[c];
+        double              V[2], F[2];
+        cluster_sums(c, V, F);
+        const auto  &C = g.damping;
+        const double rx =
+          M * V[0] - h * (C.xx * V[0] + C.xy * V[1]) + dt * F[0];
+        const double ry =
+          M * V[1] - h * (C.xy * V[0] + C.yy * V[1]) + dt * F[1];
+        double nx, ny;
+        solve_dashpot_node(C, M, h, rx, ry, nx, ny);
+        for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
+          {
+            const std::size_t dof = ties->dof[k];
+            f[dof]                = ties->mass[k] * (nx - v[dof]) / dt;
+            f[dof + 1]            = ties->mass[k] * (ny - v[dof + 1]) / dt;
+          }
       }
   }
 
@@ -222,6 +295,24 @@ namespace fracas::core
         const double rx = m * v[d.dof] + half_step * f[d.dof],
                      ry = m * v[d.dof + 1] + half_step * f[d.dof + 1];
         solve_dashpot_node(d, m, half_step, rx, ry, out[2 * k], out[2 * k + 1]);
+      }
+    for (const TiedDashpot &g : tied_dashpots)
+      {
+        const double M = ties->total_mass[g.cluster];
+        double       V[2], F[2], n[2];
+        cluster_sums(g.cluster, V, F);
+        solve_dashpot_node(g.damping,
+                           M,
+                           half_step,
+                           M * V[0] + half_step * F[0],
+                           M * V[1] + half_step * F[1],
+                           n[0],
+                           n[1]);
+        for (const std::size_t k : g.entries)
+          {
+            out[2 * k]     = n[0];
+            out[2 * k + 1] = n[1];
+          }
       }
   }
 
@@ -268,8 +359,12 @@ namespace fracas::core
         v[dofs_per_cell * c + k] -=
           half_step * inverse_mass[c] * f[dofs_per_cell * c + k];
     // Dashpot nodes: (m + dt/2 C) v_0 = m v_{-1/2} + dt/2 F_0.
-    for (const auto &d : boundary.dashpots())
+    const auto &dashpots = boundary.dashpots();
+    for (std::size_t k = 0; k < dashpots.size(); ++k)
       {
+        if (dashpot_tied[k])
+          continue;
+        const auto  &d = dashpots[k];
         const double m = mass[d.dof / dofs_per_cell];
         v[d.dof] =
           v0[d.dof] +
@@ -277,6 +372,29 @@ namespace fracas::core
         v[d.dof + 1] = v0[d.dof + 1] + half_step / m *
                                          (d.xy * v0[d.dof] +
                                           d.yy * v0[d.dof + 1] - f[d.dof + 1]);
+      }
+    // A tied cluster's copies: the same with the cluster's mass and C.
+    for (const TiedDashpot &g : tied_dashpots)
+      {
+        const std::uint32_t c    = g.cluster;
+        const double        M    = ties->total_mass[c];
+        double              V[2] = {0, 0}, F[2] = {0, 0};
+        for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
+          for (unsigned int d = 0; d < 2; ++d)
+            {
+              V[d] += ties->mass[k] * v0[ties->dof[k] + d] / M;
+              F[d] += f[ties->dof[k] + d];
+            }
+        const auto  &C = g.damping;
+        const double vx =
+          V[0] + half_step / M * (C.xx * V[0] + C.xy * V[1] - F[0]);
+        const double vy =
+          V[1] + half_step / M * (C.xy * V[0] + C.yy * V[1] - F[1]);
+        for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
+          {
+            v[ties->dof[k]]     = vx;
+            v[ties->dof[k] + 1] = vy;
+          }
       }
     v_now_valid = false;
     if (accounting)

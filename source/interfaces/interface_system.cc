@@ -4,6 +4,7 @@
 
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
+#include <fracas/core/node_ties.h>
 #include <fracas/core/offline_data_builder.h>
 #include <fracas/interfaces/interface_system.h>
 
@@ -183,7 +184,11 @@ namespace fracas::interfaces
   {
     data   = &offline;
     ledger = energy_ledger;
-    for (unsigned int k = 0; k < core::n_interface_classes; ++k)
+    // The glue first: a split-node fault takes over the glue's ties at its
+    // vertices.
+    for (const unsigned int k : {unsigned(core::InterfaceClass::glue),
+                                 unsigned(core::InterfaceClass::breakable),
+                                 unsigned(core::InterfaceClass::fault)})
       if (laws[k])
         {
           const auto c = static_cast<core::InterfaceClass>(k);
@@ -203,7 +208,12 @@ namespace fracas::interfaces
                           offline.interfaces.begin[k + 1]};
           setup.ledger = ledger;
           if (c != core::InterfaceClass::glue && laws[k]->split_nodes())
-            core::add_vertex_point_geometry(offline, c);
+            {
+              core::add_vertex_point_geometry(offline, c);
+              if (core::NodeTies *ties =
+                    laws[unsigned(core::InterfaceClass::glue)]->node_ties())
+                core::hand_vertex_clusters_to_fault(offline.points[k], *ties);
+            }
           else if (c != core::InterfaceClass::glue)
             core::add_point_geometry(offline,
                                      c,
@@ -229,6 +239,13 @@ namespace fracas::interfaces
     return laws[k].get();
   }
 
+  const core::NodeTies *
+  InterfaceSystem::node_ties() const
+  {
+    const auto &glue = laws[unsigned(core::InterfaceClass::glue)];
+    return glue ? glue->node_ties() : nullptr;
+  }
+
   bool
   InterfaceSystem::fault_on_one_rank() const
   {
@@ -250,11 +267,16 @@ namespace fracas::interfaces
   void
   InterfaceSystem::add_forces(const ForceInput &input, double *force)
   {
-    // Glue, breakable, then the fault: a split-node fault needs every other
-    // force on its nodes.
-    for (unsigned int k = core::n_interface_classes; k-- > 0;)
-      if (laws[k])
-        laws[k]->add_forces(input, force);
+    // Glue, breakable, the ties (the glue's, if it ties), then the fault: a
+    // tie and a split-node fault need every other force on their nodes.
+    using core::InterfaceClass;
+    for (const auto c : {InterfaceClass::glue, InterfaceClass::breakable})
+      if (const auto &l = laws[unsigned(c)])
+        l->add_forces(input, force);
+    if (const core::NodeTies *ties = node_ties())
+      ties->equalize(force);
+    if (const auto &l = laws[unsigned(InterfaceClass::fault)])
+      l->add_forces(input, force);
     if (ledger && ledger->surface().active())
       ledger->surface().accumulate(input.u);
   }

@@ -22,6 +22,25 @@ fracas_run(fault/tpv3-2d-run output-tpv3-2d ${MPI2} ${FRACAS} ${TPV3_PRM} --outp
 set_tests_properties(fault/tpv3-2d-run PROPERTIES PROCESSORS 2)
 fracas_check(fault/tpv3-2d fault/tpv3-2d-run ${COMPARE} output-tpv3-2d ${TPV3_REFERENCE} ${TPV3_LIMITS})
 
+# The same scene with the glue tied exactly (Glue law = tie, 1 rank): the
+# stiff limit of the penalty joint at the cells' own step, 1796 steps instead
+# of the penalty's 23317 at factor 100 (dt 6.7 ms against 0.51 ms), < 1 s.
+# Measured (session 14): rupture-time RMS 0.74 / 0.66 % interpolated and at
+# the own points (the conforming limit ruptures early at this h, as factor
+# 1000 does: 0.64 %; 0.42 % at 50 m), t_slip_rate 0.41 / 0.35 %, zigzag 2.4 /
+# 2.6 ms, symmetry 0.0039 s; stations: slip-rate RMS <= 8.9 %, slip RMS <=
+# 2.7 %, peak slip rate -8.0 to -16.6 % (sampled every 6.7 ms); off-fault
+# velocity RMS <= 11.0 %, content above 4 Hz 0.084-8.3 x the reference's
+# (the conforming mesh filters it at (12, 4) km, where this CI mesh is
+# coarse). Limits about 20 % above.
+set(TPV3_TIE_LIMITS --x-min-km 1.5 --max-rupture-rms 0.88 --max-rate-time-rms 0.5 --max-points-rms 0.88
+  --max-zigzag 0.0031 --max-symmetry-rms 0.0047 --max-rate-rms 10.7 --max-slip-rms 3.2 --max-peak-rate-error 20
+  --offfault --max-offfault-rms 13.2 --max-hf-factor 14.2)
+fracas_run(fault/tpv3-2d-tie-run output-tpv3-2d-tie ${FRACAS} ${TPV3_PRM} --set "Interfaces/Glue law=tie"
+  --output output-tpv3-2d-tie)
+fracas_check(fault/tpv3-2d-tie fault/tpv3-2d-tie-run ${COMPARE} output-tpv3-2d-tie ${TPV3_REFERENCE}
+  ${TPV3_TIE_LIMITS})
+
 # The comparison fails on a defect: each perturbed copy of the run must make
 # it fail with exit code 1 and the named FAIL line (not a crash).
 set(TPV3_PERTURB ${PERTURB} output-tpv3-2d)

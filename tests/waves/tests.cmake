@@ -31,6 +31,14 @@ plane_wave_test(plane-p-penalty-10-corrected plane-p.prm 6000 1.0 first "0.02368
   --set "Interfaces/penalty/Penalty factor=10" --set "Interfaces/Correct spring compliance=true")
 plane_wave_test(plane-s-penalty-10-corrected plane-s.prm 3464 1.0 first "0.0181501,0.00495699,0.00211157"
   --set "Interfaces/penalty/Penalty factor=10" --set "Interfaces/Correct spring compliance=true")
+# The glue tied exactly (Glue law = tie: conforming P1 in the bulk, no spring
+# compliance, the step of the cells and of the fixed sides' penalty): the
+# smallest errors at the finest h (S 0.00072 against SIPG's 0.0015 and factor
+# 1000's 0.0038), order ~2 (S: 3.1 on the first pair, 1.6 on the last).
+plane_wave_test(plane-p-tie plane-p.prm 6000 1.8 last "0.0215375,0.00629137,0.00163733"
+  --set "Interfaces/Glue law=tie")
+plane_wave_test(plane-s-tie plane-s.prm 3464 1.8 first "0.018145,0.00217598,0.000716343"
+  --set "Interfaces/Glue law=tie")
 
 # Absorbing boundaries: a normally incident plane P pulse leaves < 1 % of its
 # energy behind, the cylindrical waves of a point source < 5 % of the largest energy.

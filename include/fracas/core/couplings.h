@@ -7,6 +7,8 @@
 
 namespace fracas::core
 {
+  struct NodeTies;
+
   /// What the interface forces read: the displacement u_n (6 per cell,
   /// ghosts included), each cell's elastic stress at u_n (xx, yy, xy; only if
   /// asked for, else nullptr), the time t_n; for split-node faults also the
@@ -69,6 +71,13 @@ namespace fracas::core
     /// Bytes streamed per step by the interface laws (estimate).
     virtual std::size_t
     streamed_bytes() const = 0;
+    /// The node copies tied to move as one (the integrator solves the
+    /// absorbing boundary's dashpots per cluster), or nullptr.
+    virtual const NodeTies *
+    node_ties() const
+    {
+      return nullptr;
+    }
   };
 } // namespace fracas::core
 

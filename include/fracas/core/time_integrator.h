@@ -267,6 +267,23 @@ namespace fracas::core
     mutable std::vector<double> v_now;
     mutable bool                v_now_valid = false;
     PhaseSeconds                phases;
+    /// The absorbing boundary's dashpots on tied copies, one per cluster:
+    /// their C summed, and which dashpot entries they replace.
+    struct TiedDashpot
+    {
+      std::uint32_t                  cluster;
+      BoundaryConditions::NodeMatrix damping;
+      std::vector<std::size_t>       entries;
+    };
+    const NodeTies           *ties = nullptr;
+    std::vector<TiedDashpot>  tied_dashpots;
+    std::vector<std::uint8_t> dashpot_tied; ///< per dashpot entry
+    /// Groups the dashpots of tied copies by cluster (from the couplings).
+    void
+    group_tied_dashpots();
+    /// The mass-weighted velocity v and the summed force f of cluster c.
+    void
+    cluster_sums(std::uint32_t c, double velocity[2], double force[2]) const;
   };
 } // namespace fracas::core
 

@@ -163,6 +163,22 @@ namespace fracas::interfaces
       return 0;
     }
 
+    /// The node copies the law ties to move as one (applied by the
+    /// interface system after the glue and breakable forces, before the
+    /// fault's), or nullptr.
+    virtual const core::NodeTies *
+    node_ties() const
+    {
+      return nullptr;
+    }
+    /// The same, for the interface system to hand a split-node fault the
+    /// clusters at its vertices.
+    virtual core::NodeTies *
+    node_ties()
+    {
+      return nullptr;
+    }
+
     /**
      * With accounting: brings the per-point accounts that a law keeps in
      * closed form (quiet points, energy::PointLedger::account_quiet) up to

@@ -61,6 +61,10 @@ namespace fracas::interfaces
     const InterfaceLaw *
     law_of_interface(std::uint32_t i) const;
 
+    /// The glue law's ties, if it ties its edges (Glue law = tie).
+    const core::NodeTies *
+    node_ties() const override;
+
     /// True if the fault's cells must all be on one rank (split nodes).
     bool
     fault_on_one_rank() const;

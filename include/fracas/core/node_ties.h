@@ -1,0 +1,86 @@
+#ifndef fracas_core_node_ties_h
+#define fracas_core_node_ties_h
+
+#include <fracas/core/offline_data.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace fracas::core
+{
+  /**
+   * Node copies tied to move as one: at a vertex, the copies of the cells
+   * around it that tied edges join (structure of arrays, one cluster after
+   * the other). equalize() gives every copy of a cluster the cluster's
+   * acceleration, sum f / sum m: the tie forces sum to zero on each cluster
+   * and, as its copies move together, do no work. Plain C++: the laws' unit
+   * tests build it from a list of tied pairs.
+   */
+  struct NodeTies
+  {
+    /// Copies of cluster c: [begin[c], begin[c + 1]).
+    std::vector<std::uint32_t> begin;
+    /// The copy's first dof (6 per cell: 2 per node).
+    std::vector<std::size_t> dof;
+    /// The copy's nodal mass [kg/m] and the cluster's sum of them.
+    std::vector<double> mass, total_mass;
+
+    std::uint32_t
+    n_clusters() const
+    {
+      return begin.empty() ? 0 : std::uint32_t(begin.size() - 1);
+    }
+
+    /// The cluster of each copy, -1 if it is not tied (per dof / 2).
+    std::vector<std::int64_t>
+    cluster_of_nodes(std::size_t n_nodes) const;
+
+    /// f_c = m_c sum f / sum m on every tied copy.
+    void
+    equalize(double *force) const
+    {
+      for (std::uint32_t c = 0; c + 1 < begin.size(); ++c)
+        {
+          double fx = 0, fy = 0;
+          for (std::uint32_t k = begin[c]; k < begin[c + 1]; ++k)
+            {
+              fx += force[dof[k]];
+              fy += force[dof[k] + 1];
+            }
+          const double ax = fx / total_mass[c], ay = fy / total_mass[c];
+          for (std::uint32_t k = begin[c]; k < begin[c + 1]; ++k)
+            {
+              force[dof[k]]     = mass[k] * ax;
+              force[dof[k] + 1] = mass[k] * ay;
+            }
+        }
+    }
+  };
+
+  /**
+   * The clusters of @p n_nodes node copies (node j has dof 2 j) joined by
+   * @p pairs (each pair tied), with the nodal masses @p node_mass; copies
+   * that no pair joins are left out.
+   */
+  NodeTies
+  make_node_ties(
+    std::size_t                                                 n_nodes,
+    const std::vector<std::pair<std::uint32_t, std::uint32_t>> &pairs,
+    const std::vector<double>                                  &node_mass);
+
+  /**
+   * Hands the clusters at a split-node fault's vertices to the fault: each
+   * side of a vertex point of @p points gets every copy of the clusters its
+   * copies belong to (the fault's loop then ties the whole side, as the
+   * glue's springs carried the other copies along), and those clusters
+   * leave @p ties. A cluster on both sides (a fault tip, where the glue
+   * joins the sides around the end) puts all its copies on both sides: the
+   * jump there is zero, and the fault's traction holds it so.
+   */
+  void
+  hand_vertex_clusters_to_fault(PointGeometry &points, NodeTies &ties);
+} // namespace fracas::core
+
+#endif

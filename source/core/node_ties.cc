@@ -1,0 +1,177 @@
+// Node copies tied to move as one (see core/node_ties.h).
+
+#include <fracas/core/node_ties.h>
+
+#include <algorithm>
+#include <numeric>
+
+namespace fracas::core
+{
+  namespace
+  {
+    std::uint32_t
+    find_root(std::vector<std::uint32_t> &parent, std::uint32_t j)
+    {
+      while (parent[j] != j)
+        {
+          parent[j] = parent[parent[j]];
+          j         = parent[j];
+        }
+      return j;
+    }
+  } // namespace
+
+  NodeTies
+  make_node_ties(
+    const std::size_t                                           n_nodes,
+    const std::vector<std::pair<std::uint32_t, std::uint32_t>> &pairs,
+    const std::vector<double>                                  &node_mass)
+  {
+    std::vector<std::uint32_t> parent(n_nodes);
+    std::iota(parent.begin(), parent.end(), 0u);
+    for (const auto &[a, b] : pairs)
+      {
+        const std::uint32_t ra = find_root(parent, a),
+                            rb = find_root(parent, b);
+        if (ra != rb)
+          parent[std::max(ra, rb)] = std::min(ra, rb);
+      }
+    // Clusters in the order of their smallest copy, copies in increasing
+    // order within each.
+    std::vector<std::int64_t>  cluster(n_nodes, -1);
+    std::vector<std::uint32_t> size;
+    std::vector<std::uint8_t>  tied(n_nodes, 0);
+    for (const auto &[a, b] : pairs)
+      tied[a] = tied[b] = 1;
+    for (std::uint32_t j = 0; j < n_nodes; ++j)
+      if (tied[j])
+        {
+          const std::uint32_t r = find_root(parent, j);
+          if (cluster[r] < 0)
+            {
+              cluster[r] = std::int64_t(size.size());
+              size.push_back(0);
+            }
+          cluster[j] = cluster[r];
+          ++size[cluster[j]];
+        }
+    NodeTies ties;
+    ties.begin.assign(size.size() + 1, 0);
+    for (std::size_t c = 0; c < size.size(); ++c)
+      ties.begin[c + 1] = ties.begin[c] + size[c];
+    ties.dof.resize(ties.begin.back());
+    ties.mass.resize(ties.begin.back());
+    ties.total_mass.assign(size.size(), 0.0);
+    std::vector<std::uint32_t> next(ties.begin.begin(), ties.begin.end() - 1);
+    for (std::uint32_t j = 0; j < n_nodes; ++j)
+      if (cluster[j] >= 0)
+        {
+          const std::uint32_t k = next[cluster[j]]++;
+          ties.dof[k]           = 2 * std::size_t(j);
+          ties.mass[k]          = node_mass[j];
+          ties.total_mass[cluster[j]] += node_mass[j];
+        }
+    return ties;
+  }
+
+  std::vector<std::int64_t>
+  NodeTies::cluster_of_nodes(const std::size_t n_nodes) const
+  {
+    std::vector<std::int64_t> result(n_nodes, -1);
+    for (std::uint32_t c = 0; c < n_clusters(); ++c)
+      for (std::uint32_t k = begin[c]; k < begin[c + 1]; ++k)
+        result[dof[k] / 2] = c;
+    return result;
+  }
+
+  namespace
+  {
+    /// ties without the clusters marked in @p drop.
+    NodeTies
+    without_clusters(const NodeTies                  &ties,
+                     const std::vector<std::uint8_t> &drop)
+    {
+      NodeTies kept;
+      kept.begin.push_back(0);
+      for (std::uint32_t c = 0; c < ties.n_clusters(); ++c)
+        if (!drop[c])
+          {
+            for (std::uint32_t k = ties.begin[c]; k < ties.begin[c + 1]; ++k)
+              {
+                kept.dof.push_back(ties.dof[k]);
+                kept.mass.push_back(ties.mass[k]);
+              }
+            kept.begin.push_back(kept.dof.size());
+            kept.total_mass.push_back(ties.total_mass[c]);
+          }
+      return kept;
+    }
+  } // namespace
+
+  void
+  hand_vertex_clusters_to_fault(PointGeometry &points, NodeTies &ties)
+  {
+    if (ties.n_clusters() == 0)
+      return;
+    std::size_t n_nodes = 0;
+    for (const std::size_t d : ties.dof)
+      n_nodes = std::max(n_nodes, d / 2 + 1);
+    for (const std::size_t d : points.copy_dof)
+      n_nodes = std::max(n_nodes, d / 2 + 1);
+    const auto                cluster = ties.cluster_of_nodes(n_nodes);
+    std::vector<std::uint8_t> handed(ties.n_clusters(), 0);
+    PointGeometry             out = points;
+    out.copy_begin.assign(1, 0);
+    out.copy_cell.clear();
+    out.copy_dof.clear();
+    out.copy_plus.clear();
+    for (std::size_t p = 0; p + 1 < points.copy_begin.size(); ++p)
+      {
+        // The clusters of each side, and whether one is on both.
+        std::vector<std::int64_t> side[2];
+        for (std::uint32_t k = points.copy_begin[p];
+             k < points.copy_begin[p + 1];
+             ++k)
+          if (const std::int64_t c = cluster[points.copy_dof[k] / 2]; c >= 0)
+            side[points.copy_plus[k]].push_back(c);
+        bool welded = false;
+        for (const std::int64_t c : side[0])
+          welded = welded || std::find(side[1].begin(), side[1].end(), c) !=
+                               side[1].end();
+        const auto add = [&](const std::size_t dof, const std::uint8_t plus) {
+          out.copy_cell.push_back(std::uint32_t(dof / 6));
+          out.copy_dof.push_back(dof);
+          out.copy_plus.push_back(plus);
+        };
+        for (std::uint8_t s = 0; s < 2; ++s)
+          {
+            // The copies of no cluster, then every copy of the side's (of
+            // both sides' if welded) clusters, each once.
+            for (std::uint32_t k = points.copy_begin[p];
+                 k < points.copy_begin[p + 1];
+                 ++k)
+              if (points.copy_plus[k] == s &&
+                  cluster[points.copy_dof[k] / 2] < 0)
+                add(points.copy_dof[k], s);
+            std::vector<std::int64_t> clusters = side[s];
+            if (welded)
+              clusters.insert(clusters.end(),
+                              side[1 - s].begin(),
+                              side[1 - s].end());
+            std::sort(clusters.begin(), clusters.end());
+            clusters.erase(std::unique(clusters.begin(), clusters.end()),
+                           clusters.end());
+            for (const std::int64_t c : clusters)
+              {
+                handed[c] = 1;
+                for (std::uint32_t k = ties.begin[c]; k < ties.begin[c + 1];
+                     ++k)
+                  add(ties.dof[k], s);
+              }
+          }
+        out.copy_begin.push_back(out.copy_cell.size());
+      }
+    points = std::move(out);
+    ties   = without_clusters(ties, handed);
+  }
+} // namespace fracas::core
