@@ -74,6 +74,16 @@ namespace fracas::core
     return ties;
   }
 
+  void
+  mark_inside_copies(NodeTies                        &ties,
+                     const std::vector<std::uint8_t> &cell_inside)
+  {
+    ties.inside.resize(ties.dof.size());
+    for (std::size_t k = 0; k < ties.dof.size(); ++k)
+      ties.inside[k] = cell_inside[ties.dof[k] / 6];
+    ties.inside_tie_force.assign(2 * std::size_t(ties.n_clusters()), 0.0);
+  }
+
   std::vector<std::int64_t>
   NodeTies::cluster_of_nodes(const std::size_t n_nodes) const
   {

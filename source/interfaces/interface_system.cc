@@ -223,6 +223,10 @@ namespace fracas::interfaces
           laws[k]->initialize(setup);
         }
     if (ledger && !ledger->volume().whole_domain)
+      if (core::NodeTies *ties =
+            laws[unsigned(core::InterfaceClass::glue)]->node_ties())
+        core::mark_inside_copies(*ties, ledger->volume().cell_inside);
+    if (ledger && !ledger->volume().whole_domain)
       ledger->surface().initialize(offline,
                                    ledger->volume(),
                                    [this](std::uint32_t i) {

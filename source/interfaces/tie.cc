@@ -9,6 +9,8 @@
 #include <fracas/interfaces/interface_law.h>
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -46,13 +48,6 @@ namespace fracas::interfaces
           "Interfaces/Glue law = tie runs on one rank only (for now): the "
           "clusters of a vertex on the partition need an exchange of their "
           "sums (doc/architecture.md). Run it with one rank.");
-      if (s.ledger)
-        for (const std::uint32_t i : in.energy_surface)
-          if (i >= s.batch.begin && i < s.batch.end)
-            throw InputError(
-              "Interfaces/Glue law = tie: the energy budget's S_0 runs along "
-              "tied edges, whose traction the budget does not have yet; use "
-              "Glue law = penalty with the energy budget.");
       std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
       pairs.reserve(2 * s.batch.size());
       for (std::uint32_t i = s.batch.begin; i < s.batch.end; ++i)
@@ -103,18 +98,82 @@ namespace fracas::interfaces
              ties.total_mass.size() * (sizeof(double) + sizeof(std::uint32_t));
     }
 
-    /// Not known to the tie (the budget's S_0 is refused along tied edges).
+    /// At the edge's two ends (for the energy budget's S_0): the trapezoid,
+    /// exact for the linear displacement and a uniform sigma0.
+    unsigned int
+    traction_points(const std::uint32_t i,
+                    double              s[2],
+                    double              weight[2]) const override
+    {
+      s[0]      = 0;
+      s[1]      = 1;
+      weight[0] = weight[1] = 0.5 * setup.data->interfaces.length[i];
+      return 2;
+    }
+
+    /**
+     * On an S_0 edge: the tie force on the inside copies of the cluster at
+     * end q (NodeTies::inside_tie_force), shared among the cluster's S_0
+     * edges and spread over the point's weight, as the traction of the plus
+     * side on the minus side. Zero at a vertex the fault ties (the fault
+     * accounts its copies).
+     */
     void
-    traction_change(const std::uint32_t,
-                    const unsigned int,
+    traction_change(const std::uint32_t i,
+                    const unsigned int  q,
                     const double *,
                     double t[2]) const override
     {
       t[0] = t[1] = 0;
+      if (ties.inside.empty())
+        return;
+      if (surface_cluster.empty())
+        index_surface_edges();
+      const auto it = surface_cluster.find(i);
+      if (it == surface_cluster.end() || it->second[q] < 0)
+        return;
+      const std::int64_t c  = it->second[q];
+      const auto        &in = setup.data->interfaces;
+      const std::size_t  m  = 6 * std::size_t(in.cell_minus[i]);
+      const bool         minus_inside =
+        ties.inside[copy_of_dof.at(m + 2 * in.nodes[4 * std::size_t(i) + q])];
+      const double scale =
+        (minus_inside ? 1.0 : -1.0) / (surface_edges[c] * 0.5 * in.length[i]);
+      t[0] = scale * ties.inside_tie_force[2 * c];
+      t[1] = scale * ties.inside_tie_force[2 * c + 1];
     }
 
   private:
+    /// The clusters at the ends of the batch's S_0 edges and how many S_0
+    /// edges end at each (after the fault took its vertices).
+    void
+    index_surface_edges() const
+    {
+      const auto &in = setup.data->interfaces;
+      const auto  cluster =
+        ties.cluster_of_nodes(3 * std::size_t(setup.data->cells.n_total()));
+      for (std::size_t k = 0; k < ties.dof.size(); ++k)
+        copy_of_dof[ties.dof[k]] = k;
+      for (const std::uint32_t i : in.energy_surface)
+        if (i >= setup.batch.begin && i < setup.batch.end)
+          {
+            std::array<std::int64_t, 2> ends;
+            for (unsigned int q = 0; q < 2; ++q)
+              {
+                ends[q] = cluster[3 * std::size_t(in.cell_minus[i]) +
+                                  in.nodes[4 * std::size_t(i) + q]];
+                if (ends[q] >= 0)
+                  surface_edges[ends[q]] += 1;
+              }
+            surface_cluster[i] = ends;
+          }
+    }
+
     core::NodeTies ties;
+    mutable std::map<std::uint32_t, std::array<std::int64_t, 2>>
+                                               surface_cluster;
+    mutable std::map<std::int64_t, double>     surface_edges;
+    mutable std::map<std::size_t, std::size_t> copy_of_dof;
   };
 
   FRACAS_REGISTER_GLUE_LAW(

@@ -17,6 +17,14 @@ endfunction()
 budget_effect(closed-box "--zero;ER,E_absorbed,E_viscous,E_source")
 budget_effect(inner-s0 "--positive;ER" ${INNER_S0})
 budget_effect(damping "--positive;ER,E_viscous" ${INNER_S0} --set "Damping/Viscous fraction=0.1")
+# The glue tied (Glue law = tie): the S_0 work through tied edges is the tie
+# force on the inside copies (NodeTies::inside_tie_force). At CFL 0.1 the
+# residual is 4.5e-5 (measured). At the default CFL the tie's step is 13 x the
+# penalty's, and the leapfrog's O(dt^2) residual grows with it: 2.9e-3 with
+# S_0, 9.2e-3 in the closed box without it (4.1e-4 at CFL 0.3: the square
+# of the step).
+budget_effect(tie-inner-s0 "--positive;ER" ${INNER_S0} --set "Interfaces/Glue law=tie"
+  --set "Time/CFL number=0.1")
 budget_effect(absorbing "--positive;E_absorbed" --set "Boundary conditions/Left=absorbing"
   --set "Boundary conditions/Right=absorbing" --set "Boundary conditions/Top=absorbing"
   --set "Boundary conditions/Bottom=absorbing")

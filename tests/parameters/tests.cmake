@@ -88,10 +88,7 @@ bad_input(correction-of-too-soft-springs "Interfaces/Correct spring compliance: 
   --set "Time/End time=0")
 
 # Glue law = tie refuses what it does not do yet, naming it: more than one
-# rank, and an energy budget whose S_0 runs along tied edges.
+# rank.
 fracas_test(parameters/tie-on-two-ranks ${CHECK} expect-error --pattern "Glue law = tie runs on one rank only"
   -- ${MPI2} ${FRACAS} ${SCENES}/tpv3-2d-ci.prm --set "Interfaces/Glue law=tie" --output output-tie-two-ranks)
 set_tests_properties(parameters/tie-on-two-ranks PROPERTIES PROCESSORS 2)
-bad_input(tie-with-budget-surface "the energy budget's S_0 runs along tied edges"
-  ${SCENES}/tpv3-2d-ci.prm --set "Interfaces/Glue law=tie" --set "Postprocessors/List of postprocessors=fault, energy budget"
-  --set "Mesh/Rectangle/S0 half-length=10000" --set "Mesh/Rectangle/S0 half-width=2000" --output output-tie-budget)

@@ -37,6 +37,16 @@ namespace fracas::core
     std::vector<std::int64_t>
     cluster_of_nodes(std::size_t n_nodes) const;
 
+    /**
+     * With an energy budget's S_0: per copy, 1 if its cell is inside V_0
+     * (empty without S_0), and per cluster the tie force on its copies
+     * inside, sum_inside (m_c A - f_c), at the last equalize() (x, y; zero
+     * for a cluster all inside or all outside): the work through S_0 where
+     * it runs along tied edges.
+     */
+    std::vector<std::uint8_t>   inside;
+    mutable std::vector<double> inside_tie_force;
+
     /// f_c = m_c sum f / sum m on every tied copy.
     void
     equalize(double *force) const
@@ -50,12 +60,32 @@ namespace fracas::core
               fy += force[dof[k] + 1];
             }
           const double ax = fx / total_mass[c], ay = fy / total_mass[c];
+          if (!inside.empty())
+            record_inside_tie_force(c, ax, ay, force);
           for (std::uint32_t k = begin[c]; k < begin[c + 1]; ++k)
             {
               force[dof[k]]     = mass[k] * ax;
               force[dof[k] + 1] = mass[k] * ay;
             }
         }
+    }
+
+  private:
+    void
+    record_inside_tie_force(const std::uint32_t c,
+                            const double        ax,
+                            const double        ay,
+                            const double       *force) const
+    {
+      double gx = 0, gy = 0;
+      for (std::uint32_t k = begin[c]; k < begin[c + 1]; ++k)
+        if (inside[k])
+          {
+            gx += mass[k] * ax - force[dof[k]];
+            gy += mass[k] * ay - force[dof[k] + 1];
+          }
+      inside_tie_force[2 * c]     = gx;
+      inside_tie_force[2 * c + 1] = gy;
     }
   };
 
@@ -81,6 +111,12 @@ namespace fracas::core
    */
   void
   hand_vertex_clusters_to_fault(PointGeometry &points, NodeTies &ties);
+
+  /// Marks the copies inside V_0 (@p cell_inside per cell), for the work
+  /// through S_0 along tied edges (NodeTies::inside_tie_force).
+  void
+  mark_inside_copies(NodeTies                        &ties,
+                     const std::vector<std::uint8_t> &cell_inside);
 } // namespace fracas::core
 
 #endif
