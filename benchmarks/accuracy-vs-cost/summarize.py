@@ -29,7 +29,7 @@ ax.loglog([float(r["wall_s"]) for r in sem], [100 * float(r["rms_ttau_vs_finest_
           "k^--", label="SEM2DPACK: its error against its own finest run, serial code (not like for like)")
 for level in (1.0, 0.1):
     ax.axhline(level, color="grey", lw=0.5)
-ax.set_xlabel("wall time of the whole run [s] (fracas on 2 ranks)")
+ax.set_xlabel("wall time of the whole run [s] (fracas on 2 ranks, the tie on 1)")
 ax.set_ylabel(f"RMS rupture-time error at the own points [% of {mean_time:.2f} s]")
 ax.set_title("TPV3-2D: accuracy against cost")
 ax.grid(True, which="both", alpha=0.3)
@@ -52,6 +52,19 @@ for level in (1.0, 0.5, 0.1):
               f"{best['own_points_rms_percent']} % at the own points)")
     else:
         print(f"figure: cheapest_below_{level:g}_percent: none reached")
+# The tie (1 rank) against SEM2DPACK's serial runs at equal error: SEM2DPACK's
+# wall time interpolated (log-log) at the tie's error, over the tie's.
+sem_points = sorted((100 * float(r["rms_ttau_vs_finest_s"]) / mean_time, float(r["wall_s"])) for r in sem)
+for r in [r for r in rows if r["setting"].startswith("tie")]:
+    err = float(r["own_points_rms_percent"])
+    ratio = math.nan
+    for (e0, w0), (e1, w1) in zip(sem_points, sem_points[1:]):
+        if e0 <= err <= e1:
+            t = math.log(err / e0) / math.log(e1 / e0)
+            ratio = math.exp(math.log(w0) + t * math.log(w1 / w0)) / float(r["wall_s"])
+    print(f"figure: tie_h{r['h_m']}_sem2dpack_wall_at_equal_error_over_tie: {ratio:.3g} - "
+          f"({err} % in {r['wall_s']} s on 1 rank; SEM2DPACK's error against its own finest run, "
+          f"not like for like)")
 for r in rows:
     print(f"figure: {r['setting'].replace(' ', '_').replace(',', '')}_h{r['h_m']}: {r['own_points_rms_percent']} % "
           f"in {r['wall_s']} s (interpolated {r['rupture_rms_percent']} %, zigzag {r['zigzag_ms']} ms, "
