@@ -16,6 +16,13 @@ set(RESTART_DAMAGE ${MPI2} ${FRACAS} ${FRAGMENTS}
   --set "Postprocessors/fracture statistics/Profile half-width=50")
 fracas_test(checkpoint/tpv3-restart-same-bytes ${RESTART} --work restart-tpv3 --interval 3
   --stop-set "Time/End time=5" --min-files 20 -- ${RESTART_TPV3})
+# The glue tied exactly (no state of its own; the dashpot clusters rebuilt at
+# set-up), on one rank.
+fracas_test(checkpoint/tie-restart-same-bytes ${RESTART} --work restart-tie --interval 3
+  --stop-set "Time/End time=5" --min-files 20 -- ${FRACAS} ${SCENES}/tpv3-2d-ci.prm
+  --set "Mesh/Rectangle/Fault element size=200" --set "Output/Interval=0.5"
+  --set "Postprocessors/List of postprocessors=energy, fault, stations, visualization"
+  --set "Interfaces/Glue law=tie")
 fracas_test(checkpoint/damage-restart-same-bytes ${RESTART} --work restart-damage --interval 0.07
   --stop-set "Time/End time=0.11" --min-files 10 -- ${RESTART_DAMAGE})
 fracas_test(checkpoint/sigterm-restart-same-bytes ${RESTART} --work restart-sigterm --signal --after 10
