@@ -82,6 +82,7 @@ namespace fracas
                   "Initial stress/" + prm.get({"Initial stress"}, "Model"));
     interfaces.parse_parameters(prm, constants.all());
     discretization->set_fault_on_one_rank(interfaces.fault_on_one_rank());
+    discretization->set_fault_vertex_cells_together(interfaces.ties_glue());
     boundary_parameters.parse(prm);
     damping.parse(prm, constants.all());
     initial_conditions.parse(prm);
@@ -106,17 +107,18 @@ namespace fracas
     }
     {
       TimerOutput::Scope scope(*timer, "setup: offline data");
-      offline =
-        core::build_offline_data(discretization->triangulation(),
-                                 [this](bool on_fault, double x, double y) {
-                                   return interfaces.classify(on_fault, x, y);
-                                 });
+      offline = core::build_offline_data(
+        discretization->triangulation(),
+        [this](bool on_fault, double x, double y) {
+          return interfaces.classify(on_fault, x, y);
+        },
+        interfaces.ties_glue());
       sigma0        = initial_stress_model->field();
       energy_volume = energy::locate_volume(offline, comm);
       // The energies are summed only if a postprocessor asks.
       if (postprocessors.needs_energy_accounting())
         ledger = std::make_unique<energy::Ledger>(offline, energy_volume);
-      interfaces.initialize(offline, material, sigma0, ledger.get());
+      interfaces.initialize(offline, material, sigma0, ledger.get(), comm);
     }
     if (restart_state)
       check_restart_mesh();

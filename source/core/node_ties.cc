@@ -75,6 +75,30 @@ namespace fracas::core
   }
 
   void
+  sort_copies(NodeTies &ties, const std::vector<std::uint64_t> &key)
+  {
+    for (std::uint32_t c = 0; c < ties.n_clusters(); ++c)
+      {
+        std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
+        for (std::uint32_t k = ties.begin[c]; k < ties.begin[c + 1]; ++k)
+          order.emplace_back(key[ties.dof[k] / 2], k);
+        std::sort(order.begin(), order.end());
+        std::vector<std::size_t> dof;
+        std::vector<double>      mass;
+        for (const auto &entry : order)
+          {
+            dof.push_back(ties.dof[entry.second]);
+            mass.push_back(ties.mass[entry.second]);
+          }
+        std::copy(dof.begin(), dof.end(), ties.dof.begin() + ties.begin[c]);
+        std::copy(mass.begin(), mass.end(), ties.mass.begin() + ties.begin[c]);
+        ties.total_mass[c] = 0;
+        for (const double m : mass)
+          ties.total_mass[c] += m;
+      }
+  }
+
+  void
   mark_inside_copies(NodeTies                        &ties,
                      const std::vector<std::uint8_t> &cell_inside)
   {

@@ -1,4 +1,5 @@
 #include <deal.II/base/mpi.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 
 #include <fracas/core/offline_data_builder.h>
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <tuple>
 
 namespace fracas::core
@@ -86,6 +88,29 @@ namespace fracas::core
       return key;
     }
 
+    /// The cells of other ranks next to @p cell: across its edges, or (with
+    /// @p vertex_ghosts) at its vertices (@p at_vertex: the cells at each
+    /// vertex index).
+    std::vector<CellIterator>
+    other_rank_neighbours(const CellIterator &cell,
+                          const bool          vertex_ghosts,
+                          const std::vector<std::set<CellIterator>> &at_vertex)
+    {
+      std::vector<CellIterator> result;
+      if (vertex_ghosts)
+        {
+          for (const unsigned int v : cell->vertex_indices())
+            for (const auto &other : at_vertex[cell->vertex_index(v)])
+              if (other->is_ghost())
+                result.push_back(other);
+        }
+      else
+        for (const unsigned int f : cell->face_indices())
+          if (!cell->at_boundary(f) && !cell->neighbor(f)->is_locally_owned())
+            result.push_back(cell->neighbor(f));
+      return result;
+    }
+
     /**
      * The owned cells: those with a face neighbour on another rank first
      * (their count in n_send), then the others; each group along a Morton
@@ -93,7 +118,9 @@ namespace fracas::core
      */
     std::vector<CellIterator>
     order_owned_cells(const parallel::fullydistributed::Triangulation<2> &tria,
-                      unsigned int &n_send)
+                      unsigned int                              &n_send,
+                      const bool                                 vertex_ghosts,
+                      const std::vector<std::set<CellIterator>> &at_vertex)
     {
       std::vector<CellIterator> owned;
       double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
@@ -113,10 +140,8 @@ namespace fracas::core
         keyed;
       for (const auto &cell : owned)
         {
-          bool sends = false;
-          for (const unsigned int f : cell->face_indices())
-            sends = sends || (!cell->at_boundary(f) &&
-                              !cell->neighbor(f)->is_locally_owned());
+          const bool sends =
+            !other_rank_neighbours(cell, vertex_ghosts, at_vertex).empty();
           const auto c = cell->center();
           keyed.emplace_back(!sends,
                              morton_key(std::uint32_t((c[0] - lo[0]) * scale),
@@ -139,10 +164,13 @@ namespace fracas::core
     std::map<CellIterator, std::uint32_t>
     number_cells(const parallel::fullydistributed::Triangulation<2> &tria,
                  Cells                                              &cells,
-                 std::vector<CellIterator>                          &ordered)
+                 std::vector<CellIterator>                          &ordered,
+                 const bool                                 vertex_ghosts,
+                 const std::vector<std::set<CellIterator>> &at_vertex)
     {
       std::map<CellIterator, std::uint32_t> index;
-      for (const CellIterator &cell : order_owned_cells(tria, cells.n_send))
+      for (const CellIterator &cell :
+           order_owned_cells(tria, cells.n_send, vertex_ghosts, at_vertex))
         {
           index[cell] = ordered.size();
           ordered.push_back(cell);
@@ -151,15 +179,11 @@ namespace fracas::core
 
       std::vector<std::tuple<unsigned int, std::uint64_t, CellIterator>> ghosts;
       for (std::size_t c = 0; c < cells.n_owned; ++c)
-        for (const unsigned int f : ordered[c]->face_indices())
-          if (!ordered[c]->at_boundary(f))
-            {
-              const auto neighbour = ordered[c]->neighbor(f);
-              if (!neighbour->is_locally_owned())
-                ghosts.emplace_back(neighbour->subdomain_id(),
-                                    neighbour->global_active_cell_index(),
-                                    neighbour);
-            }
+        for (const auto &neighbour :
+             other_rank_neighbours(ordered[c], vertex_ghosts, at_vertex))
+          ghosts.emplace_back(neighbour->subdomain_id(),
+                              neighbour->global_active_cell_index(),
+                              neighbour);
       std::sort(ghosts.begin(), ghosts.end(), [](const auto &a, const auto &b) {
         return std::tie(std::get<0>(a), std::get<1>(a)) <
                std::tie(std::get<0>(b), std::get<1>(b));
@@ -312,16 +336,17 @@ namespace fracas::core
     /// Owned cells that are face neighbours of each other rank's cells, by
     /// global index.
     GhostPlan
-    make_ghost_plan(const std::vector<CellIterator> &ordered,
-                    const Cells                     &cells)
+    make_ghost_plan(const std::vector<CellIterator>           &ordered,
+                    const Cells                               &cells,
+                    const bool                                 vertex_ghosts,
+                    const std::vector<std::set<CellIterator>> &at_vertex)
     {
       std::map<int, std::vector<std::pair<std::uint64_t, std::uint32_t>>> send;
       for (std::uint32_t c = 0; c < cells.n_owned; ++c)
-        for (const unsigned int f : ordered[c]->face_indices())
-          if (!ordered[c]->at_boundary(f) &&
-              !ordered[c]->neighbor(f)->is_locally_owned())
-            send[ordered[c]->neighbor(f)->subdomain_id()].emplace_back(
-              cells.global_index[c], c);
+        for (const auto &neighbour :
+             other_rank_neighbours(ordered[c], vertex_ghosts, at_vertex))
+          send[neighbour->subdomain_id()].emplace_back(cells.global_index[c],
+                                                       c);
       GhostPlan plan;
       for (auto &[rank, list] : send)
         {
@@ -342,15 +367,52 @@ namespace fracas::core
         }
       return plan;
     }
+    /// The glue edges between two ghost cells, as pairs of node copies.
+    std::vector<std::uint32_t>
+    ghost_glue_pairs(const std::vector<CellIterator>             &ordered,
+                     const Cells                                 &cells,
+                     const std::map<CellIterator, std::uint32_t> &index,
+                     const InterfaceClassifier                   &classify)
+    {
+      std::vector<std::uint32_t> pairs;
+      for (std::uint32_t g = cells.n_owned; g < cells.n_total(); ++g)
+        for (const unsigned int f : ordered[g]->face_indices())
+          {
+            const CellIterator &cell = ordered[g];
+            if (cell->at_boundary(f))
+              continue;
+            const auto n = index.find(cell->neighbor(f));
+            if (n == index.end() || n->second < cells.n_owned ||
+                cells.global_index[n->second] < cells.global_index[g])
+              continue;
+            const auto face     = cell->face(f);
+            const bool on_fault = face->manifold_id() == mesh::face_tag::fault;
+            if (classify(on_fault, face->center()[0], face->center()[1]) !=
+                InterfaceClass::glue)
+              continue;
+            for (unsigned int end = 0; end < 2; ++end)
+              {
+                const unsigned int v = face->vertex_index(end);
+                pairs.push_back(3 * g + local_node(cell, v));
+                pairs.push_back(3 * n->second + local_node(n->first, v));
+              }
+          }
+      return pairs;
+    }
   } // namespace
 
   OfflineData
   build_offline_data(const parallel::fullydistributed::Triangulation<2> &tria,
-                     const InterfaceClassifier &classify)
+                     const InterfaceClassifier &classify,
+                     const bool                 vertex_ghosts)
   {
-    OfflineData               data;
-    std::vector<CellIterator> ordered;
-    const auto                index = number_cells(tria, data.cells, ordered);
+    OfflineData                               data;
+    std::vector<CellIterator>                 ordered;
+    const std::vector<std::set<CellIterator>> at_vertex =
+      vertex_ghosts ? GridTools::vertex_to_cell_map(tria) :
+                      std::vector<std::set<CellIterator>>();
+    const auto index =
+      number_cells(tria, data.cells, ordered, vertex_ghosts, at_vertex);
 
     std::vector<RawInterface> raw;
     for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
@@ -372,7 +434,11 @@ namespace fracas::core
         }
     set_canonical_keys(tria, raw);
     fill_interfaces(data.interfaces, raw, data.cells);
-    data.ghosts = make_ghost_plan(ordered, data.cells);
+    data.ghosts =
+      make_ghost_plan(ordered, data.cells, vertex_ghosts, at_vertex);
+    if (vertex_ghosts)
+      data.ghost_glue_pairs =
+        ghost_glue_pairs(ordered, data.cells, index, classify);
     return data;
   }
 

@@ -46,27 +46,56 @@ namespace fracas::core
     ties                 = couplings.node_ties();
     const auto &dashpots = boundary.dashpots();
     dashpot_tied.assign(dashpots.size(), 0);
-    if (!ties || ties->n_clusters() == 0)
+    if (!ties)
       return;
-    const auto cluster = ties->cluster_of_nodes(3 * data.cells.n_total());
-    std::vector<std::int64_t> group_of(ties->n_clusters(), -1);
-    for (std::size_t k = 0; k < dashpots.size(); ++k)
+    // Each copy's C (xx, yy, xy): the owned copies' from the dashpot
+    // entries, the ghosts' from their owners (a cluster on the boundary and
+    // the partition is solved alike by every rank).
+    const std::size_t   n_nodes = 3 * std::size_t(data.cells.n_total());
+    std::vector<double> copy_damping(3 * n_nodes, 0.0);
+    for (const auto &d : dashpots)
       {
-        const std::int64_t c = cluster[dashpots[k].dof / 2];
-        if (c < 0)
-          continue;
-        if (group_of[c] < 0)
-          {
-            group_of[c] = std::int64_t(tied_dashpots.size());
-            tied_dashpots.push_back({std::uint32_t(c), {0, 0, 0, 0}, {}});
-          }
-        TiedDashpot &g = tied_dashpots[group_of[c]];
-        g.damping.xx += dashpots[k].xx;
-        g.damping.yy += dashpots[k].yy;
-        g.damping.xy += dashpots[k].xy;
-        g.entries.push_back(k);
-        dashpot_tied[k] = 1;
+        double *c = &copy_damping[3 * (d.dof / 2)];
+        c[0] += d.xx;
+        c[1] += d.yy;
+        c[2] += d.xy;
       }
+    if (data.cells.n_ghost > 0)
+      GhostExchange(data.ghosts, exchange.get_communicator(), 9)
+        .exchange(copy_damping.data());
+    for (std::uint32_t c = 0; c < ties->n_clusters(); ++c)
+      {
+        TiedDashpot g{c, {0, 0, 0, 0}, {}};
+        for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
+          {
+            const double *d = &copy_damping[3 * (ties->dof[k] / 2)];
+            g.damping.xx += d[0];
+            g.damping.yy += d[1];
+            g.damping.xy += d[2];
+          }
+        if (g.damping.xx != 0 || g.damping.yy != 0 || g.damping.xy != 0)
+          tied_dashpots.push_back(std::move(g));
+      }
+    const auto                cluster = ties->cluster_of_nodes(n_nodes);
+    std::vector<std::int64_t> group_of(ties->n_clusters(), -1);
+    for (std::size_t g = 0; g < tied_dashpots.size(); ++g)
+      group_of[tied_dashpots[g].cluster] = std::int64_t(g);
+    for (std::size_t k = 0; k < dashpots.size(); ++k)
+      if (const std::int64_t c = cluster[dashpots[k].dof / 2];
+          c >= 0 && group_of[c] >= 0)
+        {
+          tied_dashpots[group_of[c]].entries.push_back(k);
+          dashpot_tied[k] = 1;
+        }
+  }
+
+  std::size_t
+  TimeIntegrator::first_owned_copy(const std::uint32_t c) const
+  {
+    for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
+      if (ties->dof[k] / dofs_per_cell < data.cells.n_owned)
+        return ties->dof[k];
+    return ties->dof[ties->begin[c]];
   }
 
   void
@@ -74,15 +103,15 @@ namespace fracas::core
                                double              velocity[2],
                                double              force[2]) const
   {
-    velocity[0] = velocity[1] = force[0] = force[1] = 0;
+    // The copies move as one: any owned copy's velocity is the cluster's
+    // (the ghosts carry none); the force is summed over every copy.
+    const std::size_t first = first_owned_copy(c);
+    velocity[0]             = v[first];
+    velocity[1]             = v[first + 1];
+    force[0] = force[1] = 0;
     for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
       for (unsigned int d = 0; d < 2; ++d)
-        {
-          velocity[d] += ties->mass[k] * v[ties->dof[k] + d];
-          force[d] += f[ties->dof[k] + d];
-        }
-    velocity[0] /= ties->total_mass[c];
-    velocity[1] /= ties->total_mass[c];
+        force[d] += f[ties->dof[k] + d];
   }
 
   namespace
@@ -376,15 +405,13 @@ namespace fracas::core
     // A tied cluster's copies: the same with the cluster's mass and C.
     for (const TiedDashpot &g : tied_dashpots)
       {
-        const std::uint32_t c    = g.cluster;
-        const double        M    = ties->total_mass[c];
-        double              V[2] = {0, 0}, F[2] = {0, 0};
+        const std::uint32_t c     = g.cluster;
+        const double        M     = ties->total_mass[c];
+        const std::size_t   first = first_owned_copy(c);
+        double              V[2] = {v0[first], v0[first + 1]}, F[2] = {0, 0};
         for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
           for (unsigned int d = 0; d < 2; ++d)
-            {
-              V[d] += ties->mass[k] * v0[ties->dof[k] + d] / M;
-              F[d] += f[ties->dof[k] + d];
-            }
+            F[d] += f[ties->dof[k] + d];
         const auto  &C = g.damping;
         const double vx =
           V[0] + half_step / M * (C.xx * V[0] + C.xy * V[1] - F[0]);

@@ -180,7 +180,8 @@ namespace fracas::interfaces
   InterfaceSystem::initialize(core::OfflineData              &offline,
                               const core::Material           &material,
                               const core::InitialStressField &initial_stress,
-                              energy::Ledger                 *energy_ledger)
+                              energy::Ledger                 *energy_ledger,
+                              const MPI_Comm                  communicator)
   {
     data   = &offline;
     ledger = energy_ledger;
@@ -204,15 +205,24 @@ namespace fracas::interfaces
           setup.initial_stress = &initial_stress;
           setup.dashpot_fraction =
             c == core::InterfaceClass::fault ? 0.0 : dashpot_fraction;
-          setup.batch  = {offline.interfaces.begin[k],
-                          offline.interfaces.begin[k + 1]};
-          setup.ledger = ledger;
+          setup.batch        = {offline.interfaces.begin[k],
+                                offline.interfaces.begin[k + 1]};
+          setup.ledger       = ledger;
+          setup.communicator = communicator;
           if (c != core::InterfaceClass::glue && laws[k]->split_nodes())
             {
               core::add_vertex_point_geometry(offline, c);
               if (core::NodeTies *ties =
                     laws[unsigned(core::InterfaceClass::glue)]->node_ties())
-                core::hand_vertex_clusters_to_fault(offline.points[k], *ties);
+                {
+                  core::hand_vertex_clusters_to_fault(offline.points[k], *ties);
+                  // The fault's rank owns every cell at a fault vertex
+                  // (mesh::Discretization), so no side holds a ghost.
+                  for (const std::uint32_t c : offline.points[k].copy_cell)
+                    if (c >= offline.cells.n_owned)
+                      throw std::logic_error(
+                        "A tied cluster at a fault vertex holds a ghost copy.");
+                }
             }
           else if (c != core::InterfaceClass::glue)
             core::add_point_geometry(offline,
@@ -277,8 +287,7 @@ namespace fracas::interfaces
     for (const auto c : {InterfaceClass::glue, InterfaceClass::breakable})
       if (const auto &l = laws[unsigned(c)])
         l->add_forces(input, force);
-    if (const core::NodeTies *ties = node_ties())
-      ties->equalize(force);
+    laws[unsigned(InterfaceClass::glue)]->apply_ties(force);
     if (const auto &l = laws[unsigned(InterfaceClass::fault)])
       l->add_forces(input, force);
     if (ledger && ledger->surface().active())

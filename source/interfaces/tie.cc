@@ -5,12 +5,14 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <fracas/base/input_error.h>
+#include <fracas/core/ghost_exchange.h>
 #include <fracas/core/node_ties.h>
 #include <fracas/interfaces/interface_law.h>
 
 #include <algorithm>
 #include <array>
 #include <map>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -23,8 +25,9 @@ namespace fracas::interfaces
    * after the breakable forces and before a split-node fault, which ties
    * its own vertices per side. No spring, no state, no energy: the tie
    * forces sum to zero on each cluster and its copies move together.
-   * On one rank for now (a vertex on the partition would need an exchange
-   * of its clusters' sums, doc/architecture.md).
+   * On several ranks the offline data has vertex ghosts, the ghosts' raw
+   * forces are fetched before the tie, and every cluster is summed in the
+   * global order of its copies (doc/architecture.md).
    */
   class Tie : public GlueLaw
   {
@@ -43,11 +46,14 @@ namespace fracas::interfaces
       GlueLaw::initialize(s);
       const core::OfflineData &d  = *s.data;
       const core::Interfaces  &in = d.interfaces;
-      if (d.cells.n_ghost > 0)
-        throw InputError(
-          "Interfaces/Glue law = tie runs on one rank only (for now): the "
-          "clusters of a vertex on the partition need an exchange of their "
-          "sums (doc/architecture.md). Run it with one rank.");
+      if (d.cells.n_ghost > 0 && s.ledger)
+        for (const std::uint32_t i : in.energy_surface)
+          if (i >= s.batch.begin && i < s.batch.end)
+            throw InputError(
+              "Interfaces/Glue law = tie on several ranks: the energy "
+              "budget's S_0 runs along tied edges, which the tie accounts on "
+              "one rank only so far; run it on one rank, or with Glue law = "
+              "penalty.");
       std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
       pairs.reserve(2 * s.batch.size());
       for (std::uint32_t i = s.batch.begin; i < s.batch.end; ++i)
@@ -57,12 +63,33 @@ namespace fracas::interfaces
           pairs.emplace_back(m + n[0], p + n[2]);
           pairs.emplace_back(m + n[1], p + n[3]);
         }
+      // The glue edges between two ghosts (vertex ghosts, several ranks).
+      for (std::size_t k = 0; k + 1 < d.ghost_glue_pairs.size(); k += 2)
+        pairs.emplace_back(d.ghost_glue_pairs[k], d.ghost_glue_pairs[k + 1]);
       // The nodal masses as the time integrator forms them.
       const std::size_t   n_nodes = 3 * std::size_t(d.cells.n_total());
       std::vector<double> node_mass(n_nodes);
       for (std::size_t j = 0; j < n_nodes; ++j)
         node_mass[j] = s.material.density * d.cells.area[j / 3] / 3.0;
       ties = core::make_node_ties(n_nodes, pairs, node_mass);
+      // Every rank sums a shared cluster in the global order of its copies.
+      std::vector<std::uint64_t> key(n_nodes);
+      for (std::size_t j = 0; j < n_nodes; ++j)
+        key[j] = 3 * std::uint64_t(d.cells.global_index[j / 3]) + j % 3;
+      core::sort_copies(ties, key);
+      if (d.cells.n_ghost > 0)
+        force_exchange =
+          std::make_unique<core::GhostExchange>(d.ghosts, s.communicator, 6);
+    }
+
+    /// The ghosts' forces from their owners (several ranks), then one
+    /// acceleration per cluster.
+    void
+    apply_ties(double *force) override
+    {
+      if (force_exchange)
+        force_exchange->exchange(force);
+      ties.equalize(force);
     }
 
     /// The tie acts through node_ties(), after the other laws' forces.
@@ -169,7 +196,8 @@ namespace fracas::interfaces
           }
     }
 
-    core::NodeTies ties;
+    core::NodeTies                       ties;
+    std::unique_ptr<core::GhostExchange> force_exchange;
     mutable std::map<std::uint32_t, std::array<std::int64_t, 2>>
                                                surface_cluster;
     mutable std::map<std::int64_t, double>     surface_edges;
@@ -181,6 +209,6 @@ namespace fracas::interfaces
     "tie",
     "The intact interfaces tied exactly: the node copies that glue edges join "
     "move as one (the conforming limit of the penalty joint), so the glue adds "
-    "no compliance and does not set the time step. One rank only for now; "
-    "not with an energy budget whose S_0 runs along glue edges.")
+    "no compliance and does not set the time step. An energy budget whose S_0 "
+    "runs along glue edges: one rank only for now.")
 } // namespace fracas::interfaces

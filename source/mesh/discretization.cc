@@ -12,6 +12,7 @@
 #include <iomanip>
 #include <map>
 #include <ostream>
+#include <set>
 
 namespace fracas::mesh
 {
@@ -274,10 +275,11 @@ namespace fracas::mesh
      * cells and need the whole force on them.
      */
     void
-    keep_fault_cells_together(Triangulation<2> &tria)
+    keep_fault_cells_together(Triangulation<2> &tria, const bool by_vertex)
     {
       std::map<types::subdomain_id, unsigned long>        count;
       std::vector<Triangulation<2>::active_cell_iterator> fault_cells;
+      std::set<unsigned int>                              fault_vertices;
       for (const auto &cell : tria.active_cell_iterators())
         for (const unsigned int f : cell->face_indices())
           if (!cell->at_boundary(f) &&
@@ -285,7 +287,19 @@ namespace fracas::mesh
             {
               fault_cells.push_back(cell);
               ++count[cell->subdomain_id()];
+              fault_vertices.insert(cell->face(f)->vertex_index(0));
+              fault_vertices.insert(cell->face(f)->vertex_index(1));
             }
+      // With the glue tied, every cell at a fault vertex: the fault's loop
+      // ties the whole of each side there (hand_vertex_clusters_to_fault).
+      if (by_vertex)
+        for (const auto &cell : tria.active_cell_iterators())
+          for (const unsigned int v : cell->vertex_indices())
+            if (fault_vertices.count(cell->vertex_index(v)))
+              {
+                fault_cells.push_back(cell);
+                break;
+              }
       if (count.empty())
         return;
       const auto most = std::max_element(count.begin(),
@@ -368,7 +382,7 @@ namespace fracas::mesh
                                            serial,
                                            SparsityTools::Partitioner::metis);
         if (fault_on_one_rank)
-          keep_fault_cells_together(serial);
+          keep_fault_cells_together(serial, fault_vertex_cells_together);
         partition_faces = count_partition_faces(serial);
         seconds[3]      = clock.lap();
       };

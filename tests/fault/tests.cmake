@@ -40,6 +40,17 @@ fracas_run(fault/tpv3-2d-tie-run output-tpv3-2d-tie ${FRACAS} ${TPV3_PRM} --set 
   --output output-tpv3-2d-tie)
 fracas_check(fault/tpv3-2d-tie fault/tpv3-2d-tie-run ${COMPARE} output-tpv3-2d-tie ${TPV3_REFERENCE}
   ${TPV3_TIE_LIMITS})
+# The same on 2 ranks (vertex ghosts, the raw forces exchanged before the
+# tie, clusters summed in global order): the same rupture times as 1 rank
+# (measured: identical; the slip rates agree to 1.4e-10 of their largest).
+fracas_run(fault/tpv3-2d-tie-2-ranks-run output-tpv3-2d-tie-2 ${MPI2} ${FRACAS} ${TPV3_PRM}
+  --set "Interfaces/Glue law=tie" --output output-tpv3-2d-tie-2)
+set_tests_properties(fault/tpv3-2d-tie-2-ranks-run PROPERTIES PROCESSORS 2)
+fracas_check(fault/tpv3-2d-tie-2-ranks fault/tpv3-2d-tie-2-ranks-run ${COMPARE} output-tpv3-2d-tie-2
+  ${TPV3_REFERENCE} ${TPV3_TIE_LIMITS})
+fracas_check(fault/tpv3-2d-tie-same-rupture-times-1-and-2-ranks "fault/tpv3-2d-tie-run;fault/tpv3-2d-tie-2-ranks-run"
+  ${CHECK} same-csv --atol 1e-9
+  output-tpv3-2d-tie/fault/rupture_time.csv output-tpv3-2d-tie-2/fault/rupture_time.csv)
 
 # The comparison fails on a defect: each perturbed copy of the run must make
 # it fail with exit code 1 and the named FAIL line (not a crash).

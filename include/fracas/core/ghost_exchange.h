@@ -34,6 +34,12 @@ namespace fracas::core
       finish();
     }
 
+    MPI_Comm
+    get_communicator() const
+    {
+      return communicator;
+    }
+
   private:
     const GhostPlan                 &plan;
     MPI_Comm                         communicator;

@@ -112,6 +112,11 @@ namespace fracas::core
   void
   hand_vertex_clusters_to_fault(PointGeometry &points, NodeTies &ties);
 
+  /// Orders each cluster's copies by @p key (per node copy, 3 cell + node):
+  /// a global key makes every rank sum a shared cluster in the same order.
+  void
+  sort_copies(NodeTies &ties, const std::vector<std::uint64_t> &key);
+
   /// Marks the copies inside V_0 (@p cell_inside per cell), for the work
   /// through S_0 along tied edges (NodeTies::inside_tie_force).
   void

@@ -168,6 +168,11 @@ namespace fracas::core
     Interfaces    interfaces;
     BoundaryEdges boundary;
     GhostPlan     ghosts;
+    /// With vertex ghosts only (Glue law = tie on several ranks): the glue
+    /// edges between two ghost cells, as pairs of node copies (3 cell +
+    /// node, 2 per end), which no interface carries but a tie's clusters
+    /// need.
+    std::vector<std::uint32_t> ghost_glue_pairs;
     /// Per class, the points of its point law (empty for the glue).
     std::array<PointGeometry, n_interface_classes> points;
 

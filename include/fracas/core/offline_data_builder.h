@@ -17,12 +17,16 @@ namespace fracas::core
   /**
    * Walks the distributed triangulation once and fills the flat arrays; the
    * interfaces sorted by the class @p classify gives them, the S_0 edges
-   * listed. Point geometry is added by the interface laws' owner.
+   * listed. Point geometry is added by the interface laws' owner. With
+   * @p vertex_ghosts the ghosts are every cell of another rank that shares a
+   * vertex with an owned cell (else those that share an edge), and the glue
+   * edges between two ghosts are listed (OfflineData::ghost_glue_pairs).
    */
   OfflineData
   build_offline_data(
     const dealii::parallel::fullydistributed::Triangulation<2> &tria,
-    const InterfaceClassifier                                  &classify);
+    const InterfaceClassifier                                  &classify,
+    bool vertex_ghosts = false);
 
   /// Fills data.points[c] for the interfaces of class @p c: positions and
   /// weights of the points at edge positions s[q] with weights w[q].

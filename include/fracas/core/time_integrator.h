@@ -281,9 +281,12 @@ namespace fracas::core
     /// Groups the dashpots of tied copies by cluster (from the couplings).
     void
     group_tied_dashpots();
-    /// The mass-weighted velocity v and the summed force f of cluster c.
+    /// The velocity (an owned copy's) and the summed force of cluster c.
     void
     cluster_sums(std::uint32_t c, double velocity[2], double force[2]) const;
+    /// The first dof of cluster c's first owned copy.
+    std::size_t
+    first_owned_copy(std::uint32_t c) const;
   };
 } // namespace fracas::core
 

@@ -11,6 +11,8 @@
 #include <fracas/energy/surface_work.h>
 #include <fracas/interfaces/fields.h>
 
+#include <mpi.h>
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -61,6 +63,8 @@ namespace fracas::interfaces
     /// The energy accounts the law writes (nullptr: accounting off, nothing
     /// is summed).
     energy::Ledger *ledger = nullptr;
+    /// The ranks' communicator (the tie exchanges forces).
+    MPI_Comm communicator = MPI_COMM_SELF;
   };
 
   /// k = factor * E / h of every interface of the batch [Pa/m] (the penalty
@@ -177,6 +181,14 @@ namespace fracas::interfaces
     node_ties()
     {
       return nullptr;
+    }
+
+    /// Applies the ties (after every force but the fault's; the ghosts'
+    /// forces fetched from their owners first).
+    virtual void
+    apply_ties(double *force)
+    {
+      (void)force;
     }
 
     /**

@@ -55,7 +55,17 @@ namespace fracas::interfaces
     initialize(core::OfflineData              &data,
                const core::Material           &material,
                const core::InitialStressField &initial_stress,
-               energy::Ledger                 *ledger);
+               energy::Ledger                 *ledger,
+               MPI_Comm                        communicator);
+
+    /// True if the glue law ties its edges (Glue law = tie): the offline
+    /// data then needs vertex ghosts on several ranks, and the fault's rank
+    /// every cell at a fault vertex.
+    bool
+    ties_glue() const
+    {
+      return glue_name == "tie";
+    }
 
     /// The law of interface i (by its class).
     const InterfaceLaw *

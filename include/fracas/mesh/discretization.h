@@ -46,6 +46,14 @@ namespace fracas::mesh
       fault_on_one_rank = on;
     }
 
+    /// With the fault on one rank, also every cell that touches a fault
+    /// vertex (Glue law = tie: the fault ties whole sides there).
+    void
+    set_fault_vertex_cells_together(const bool on)
+    {
+      fault_vertex_cells_together = on;
+    }
+
     /// Builds and distributes the mesh; prints its figures on rank 0.
     void
     setup(std::ostream &log);
@@ -89,8 +97,9 @@ namespace fracas::mesh
     double            jitter = 0;
     RectangleGeometry rectangle;
     MeshReport        mesh_report;
-    unsigned long     partition_faces   = 0;
-    bool              fault_on_one_rank = false;
+    unsigned long     partition_faces             = 0;
+    bool              fault_on_one_rank           = false;
+    bool              fault_vertex_cells_together = false;
   };
 } // namespace fracas::mesh
 
