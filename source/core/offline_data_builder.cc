@@ -367,12 +367,14 @@ namespace fracas::core
         }
       return plan;
     }
-    /// The glue edges between two ghost cells, as pairs of node copies.
+    /// The glue edges between two ghost cells, as pairs of node copies
+    /// (and whether each is on S_0).
     std::vector<std::uint32_t>
     ghost_glue_pairs(const std::vector<CellIterator>             &ordered,
                      const Cells                                 &cells,
                      const std::map<CellIterator, std::uint32_t> &index,
-                     const InterfaceClassifier                   &classify)
+                     const InterfaceClassifier                   &classify,
+                     std::vector<std::uint8_t>                   &on_surface)
     {
       std::vector<std::uint32_t> pairs;
       for (std::uint32_t g = cells.n_owned; g < cells.n_total(); ++g)
@@ -395,6 +397,8 @@ namespace fracas::core
                 const unsigned int v = face->vertex_index(end);
                 pairs.push_back(3 * g + local_node(cell, v));
                 pairs.push_back(3 * n->second + local_node(n->first, v));
+                on_surface.push_back(face->manifold_id() ==
+                                     mesh::face_tag::energy_surface);
               }
           }
       return pairs;
@@ -437,8 +441,8 @@ namespace fracas::core
     data.ghosts =
       make_ghost_plan(ordered, data.cells, vertex_ghosts, at_vertex);
     if (vertex_ghosts)
-      data.ghost_glue_pairs =
-        ghost_glue_pairs(ordered, data.cells, index, classify);
+      data.ghost_glue_pairs = ghost_glue_pairs(
+        ordered, data.cells, index, classify, data.ghost_glue_pair_on_surface);
     return data;
   }
 

@@ -4,7 +4,6 @@
 
 #include <deal.II/base/parameter_handler.h>
 
-#include <fracas/base/input_error.h>
 #include <fracas/core/ghost_exchange.h>
 #include <fracas/core/node_ties.h>
 #include <fracas/interfaces/interface_law.h>
@@ -44,16 +43,8 @@ namespace fracas::interfaces
     initialize(const Setup &s) override
     {
       GlueLaw::initialize(s);
-      const core::OfflineData &d  = *s.data;
-      const core::Interfaces  &in = d.interfaces;
-      if (d.cells.n_ghost > 0 && s.ledger)
-        for (const std::uint32_t i : in.energy_surface)
-          if (i >= s.batch.begin && i < s.batch.end)
-            throw InputError(
-              "Interfaces/Glue law = tie on several ranks: the energy "
-              "budget's S_0 runs along tied edges, which the tie accounts on "
-              "one rank only so far; run it on one rank, or with Glue law = "
-              "penalty.");
+      const core::OfflineData                             &d  = *s.data;
+      const core::Interfaces                              &in = d.interfaces;
       std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
       pairs.reserve(2 * s.batch.size());
       for (std::uint32_t i = s.batch.begin; i < s.batch.end; ++i)
@@ -194,6 +185,14 @@ namespace fracas::interfaces
               }
             surface_cluster[i] = ends;
           }
+      // The S_0 edges between two ghosts (several ranks) share the tie
+      // force of their vertices too.
+      const auto &pairs = setup.data->ghost_glue_pairs;
+      for (std::size_t k = 0; k < setup.data->ghost_glue_pair_on_surface.size();
+           ++k)
+        if (setup.data->ghost_glue_pair_on_surface[k])
+          if (const std::int64_t c = cluster[pairs[2 * k]]; c >= 0)
+            surface_edges[c] += 1;
     }
 
     core::NodeTies                       ties;
@@ -209,6 +208,5 @@ namespace fracas::interfaces
     "tie",
     "The intact interfaces tied exactly: the node copies that glue edges join "
     "move as one (the conforming limit of the penalty joint), so the glue adds "
-    "no compliance and does not set the time step. An energy budget whose S_0 "
-    "runs along glue edges: one rank only for now.")
+    "no compliance and does not set the time step (doc/model.md 1.3).")
 } // namespace fracas::interfaces

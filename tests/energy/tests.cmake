@@ -25,6 +25,13 @@ budget_effect(damping "--positive;ER,E_viscous" ${INNER_S0} --set "Damping/Visco
 # of the step).
 budget_effect(tie-inner-s0 "--positive;ER" ${INNER_S0} --set "Interfaces/Glue law=tie"
   --set "Time/CFL number=0.1")
+# The same on 2 ranks (S_0 edges between two ghosts share their vertex's tie
+# force too): measured 4.5e-5, as on one rank.
+fracas_run(energy/tie-inner-s0-2-ranks-run output-energy-tie-inner-s0-2 ${MPI2} ${FRACAS} ${BOX} ${INNER_S0}
+  --set "Interfaces/Glue law=tie" --set "Time/CFL number=0.1" --output output-energy-tie-inner-s0-2)
+set_tests_properties(energy/tie-inner-s0-2-ranks-run PROPERTIES PROCESSORS 2)
+fracas_check(energy/tie-inner-s0-2-ranks energy/tie-inner-s0-2-ranks-run ${BUDGET} output-energy-tie-inner-s0-2
+  --max-rel-residual 1e-4 --positive ER)
 budget_effect(absorbing "--positive;E_absorbed" --set "Boundary conditions/Left=absorbing"
   --set "Boundary conditions/Right=absorbing" --set "Boundary conditions/Top=absorbing"
   --set "Boundary conditions/Bottom=absorbing")

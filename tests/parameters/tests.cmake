@@ -86,12 +86,3 @@ bad_input(scene-constant-malformed "Scene/Constants: <X1> is not .name = value'"
 bad_input(correction-of-too-soft-springs "Interfaces/Correct spring compliance: the springs on the edges of a cell"
   ${SMALL} --set "Interfaces/penalty/Penalty factor=0.5" --set "Interfaces/Correct spring compliance=true"
   --set "Time/End time=0")
-
-# Glue law = tie refuses what it does not do yet, naming it: an energy
-# budget whose S_0 runs along tied edges, on several ranks.
-fracas_test(parameters/tie-s0-on-two-ranks ${CHECK} expect-error
-  --pattern "Glue law = tie on several ranks: the energy budget's S_0 runs along tied edges"
-  -- ${MPI2} ${FRACAS} ${SCENES}/tpv3-2d-ci.prm --set "Interfaces/Glue law=tie"
-  --set "Postprocessors/List of postprocessors=fault, energy budget"
-  --set "Mesh/Rectangle/S0 half-length=10000" --set "Mesh/Rectangle/S0 half-width=2000" --output output-tie-s0-two-ranks)
-set_tests_properties(parameters/tie-s0-on-two-ranks PROPERTIES PROCESSORS 2)

@@ -173,6 +173,8 @@ namespace fracas::core
     /// node, 2 per end), which no interface carries but a tie's clusters
     /// need.
     std::vector<std::uint32_t> ghost_glue_pairs;
+    /// Per pair of ghost_glue_pairs: 1 if its edge is on S_0.
+    std::vector<std::uint8_t> ghost_glue_pair_on_surface;
     /// Per class, the points of its point law (empty for the glue).
     std::array<PointGeometry, n_interface_classes> points;
 
