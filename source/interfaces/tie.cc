@@ -83,7 +83,7 @@ namespace fracas::interfaces
       ties.equalize(force);
     }
 
-    /// The tie acts through node_ties(), after the other laws' forces.
+    /// The tie acts in apply_ties(), after the other laws' forces.
     void
     add_forces(const ForceInput &, double *) override
     {}
