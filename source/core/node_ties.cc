@@ -90,6 +90,9 @@ namespace fracas::core
             dof.push_back(ties.dof[entry.second]);
             mass.push_back(ties.mass[entry.second]);
           }
+        ties.key.resize(ties.dof.size());
+        for (std::size_t m = 0; m < order.size(); ++m)
+          ties.key[ties.begin[c] + m] = order[m].first;
         std::copy(dof.begin(), dof.end(), ties.dof.begin() + ties.begin[c]);
         std::copy(mass.begin(), mass.end(), ties.mass.begin() + ties.begin[c]);
         ties.total_mass[c] = 0;
@@ -134,6 +137,8 @@ namespace fracas::core
               {
                 kept.dof.push_back(ties.dof[k]);
                 kept.mass.push_back(ties.mass[k]);
+                if (!ties.key.empty())
+                  kept.key.push_back(ties.key[k]);
               }
             kept.begin.push_back(kept.dof.size());
             kept.total_mass.push_back(ties.total_mass[c]);
@@ -192,7 +197,17 @@ namespace fracas::core
               clusters.insert(clusters.end(),
                               side[1 - s].begin(),
                               side[1 - s].end());
-            std::sort(clusters.begin(), clusters.end());
+            // In the order of their first copies' global keys (if sorted):
+            // the fault sums a side alike on any number of ranks.
+            const auto first_key = [&](const std::int64_t c) {
+              return ties.key.empty() ? std::uint64_t(c) :
+                                        ties.key[ties.begin[c]];
+            };
+            std::sort(clusters.begin(),
+                      clusters.end(),
+                      [&](const std::int64_t a, const std::int64_t b) {
+                        return first_key(a) < first_key(b);
+                      });
             clusters.erase(std::unique(clusters.begin(), clusters.end()),
                            clusters.end());
             for (const std::int64_t c : clusters)

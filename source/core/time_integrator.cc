@@ -75,6 +75,9 @@ namespace fracas::core
           }
         if (g.damping.xx != 0 || g.damping.yy != 0 || g.damping.xy != 0)
           tied_dashpots.push_back(std::move(g));
+        for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
+          if (ties->dof[k] / dofs_per_cell >= data.cells.n_owned)
+            tied_ghost_dofs.push_back(ties->dof[k]);
       }
     const auto                cluster = ties->cluster_of_nodes(n_nodes);
     std::vector<std::int64_t> group_of(ties->n_clusters(), -1);
@@ -89,13 +92,17 @@ namespace fracas::core
         }
   }
 
-  std::size_t
-  TimeIntegrator::first_owned_copy(const std::uint32_t c) const
+  void
+  TimeIntegrator::advance_tied_ghost_velocities(const double dt)
   {
-    for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
-      if (ties->dof[k] / dofs_per_cell < data.cells.n_owned)
-        return ties->dof[k];
-    return ties->dof[ties->begin[c]];
+    // As the cell pass advances the owners' copies (v += dt / m f), so that
+    // a cluster's velocity is summed alike on every rank.
+    for (const std::size_t dof : tied_ghost_dofs)
+      {
+        const double step_over_mass = dt * inverse_mass[dof / dofs_per_cell];
+        v[dof] += step_over_mass * f[dof];
+        v[dof + 1] += step_over_mass * f[dof + 1];
+      }
   }
 
   void
@@ -103,15 +110,17 @@ namespace fracas::core
                                double              velocity[2],
                                double              force[2]) const
   {
-    // The copies move as one: any owned copy's velocity is the cluster's
-    // (the ghosts carry none); the force is summed over every copy.
-    const std::size_t first = first_owned_copy(c);
-    velocity[0]             = v[first];
-    velocity[1]             = v[first + 1];
-    force[0] = force[1] = 0;
+    // Over every copy, ghosts included (their velocities are kept as their
+    // owners keep them), in the global order: the same on every rank.
+    velocity[0] = velocity[1] = force[0] = force[1] = 0;
     for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
       for (unsigned int d = 0; d < 2; ++d)
-        force[d] += f[ties->dof[k] + d];
+        {
+          velocity[d] += ties->mass[k] * v[ties->dof[k] + d];
+          force[d] += f[ties->dof[k] + d];
+        }
+    velocity[0] /= ties->total_mass[c];
+    velocity[1] /= ties->total_mass[c];
   }
 
   namespace
@@ -178,8 +187,10 @@ namespace fracas::core
     if (op.has_kelvin_voigt())
       op.set_kelvin_voigt_unit(2 /
                                std::sqrt(max_over_ranks(element_bound, comm)));
-    const double omega =
-      std::sqrt(max_over_ranks(element_bound + coupling_bound, comm));
+    // The two maxima over all ranks, summed (as on one rank: a step that
+    // does not depend on the partition).
+    const double omega = std::sqrt(max_over_ranks(element_bound, comm) +
+                                   max_over_ranks(coupling_bound, comm));
     // Weyl: the largest eigenvalue of M^-1 (C_cells + C_dashpots) is at most
     // the sum of the two bounds.
     std::fill(row_sums.begin(), row_sums.end(), 0.0);
@@ -382,11 +393,19 @@ namespace fracas::core
                      nullptr,
                      stress.empty() ? nullptr : stress.data());
     add_coupling_forces(time);
+    // Tied ghost copies keep their owners' velocities (see
+    // advance_tied_ghost_velocities()).
+    if (ties && data.cells.n_ghost > 0)
+      exchange.exchange(v.data());
     const std::vector<double> v0(v);
     for (std::uint32_t c = 0; c < data.cells.n_owned; ++c)
       for (unsigned int k = 0; k < dofs_per_cell; ++k)
         v[dofs_per_cell * c + k] -=
           half_step * inverse_mass[c] * f[dofs_per_cell * c + k];
+    for (const std::size_t dof : tied_ghost_dofs)
+      for (unsigned int d = 0; d < 2; ++d)
+        v[dof + d] -=
+          half_step * inverse_mass[dof / dofs_per_cell] * f[dof + d];
     // Dashpot nodes: (m + dt/2 C) v_0 = m v_{-1/2} + dt/2 F_0.
     const auto &dashpots = boundary.dashpots();
     for (std::size_t k = 0; k < dashpots.size(); ++k)
@@ -405,13 +424,17 @@ namespace fracas::core
     // A tied cluster's copies: the same with the cluster's mass and C.
     for (const TiedDashpot &g : tied_dashpots)
       {
-        const std::uint32_t c     = g.cluster;
-        const double        M     = ties->total_mass[c];
-        const std::size_t   first = first_owned_copy(c);
-        double              V[2] = {v0[first], v0[first + 1]}, F[2] = {0, 0};
+        const std::uint32_t c    = g.cluster;
+        const double        M    = ties->total_mass[c];
+        double              V[2] = {0, 0}, F[2] = {0, 0};
         for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
           for (unsigned int d = 0; d < 2; ++d)
-            F[d] += f[ties->dof[k] + d];
+            {
+              V[d] += ties->mass[k] * v0[ties->dof[k] + d];
+              F[d] += f[ties->dof[k] + d];
+            }
+        V[0] /= M;
+        V[1] /= M;
         const auto  &C = g.damping;
         const double vx =
           V[0] + half_step / M * (C.xx * V[0] + C.xy * V[1] - F[0]);
@@ -464,6 +487,7 @@ namespace fracas::core
     // The work of the non-conservative forces G over [t_n, t_n+1] follows
     // the leapfrog energy identity, dt/2 (G_n + G_n+1) . v_n+1/2.
     apply_dashpots(dt);
+    advance_tied_ghost_velocities(dt);
     const auto advance = [&](const std::uint32_t begin,
                              const std::uint32_t end) {
       op.advance_cells(begin,

@@ -26,6 +26,8 @@ namespace fracas::core
     std::vector<std::size_t> dof;
     /// The copy's nodal mass [kg/m] and the cluster's sum of them.
     std::vector<double> mass, total_mass;
+    /// The copy's global key (sort_copies(); empty before).
+    std::vector<std::uint64_t> key;
 
     std::uint32_t
     n_clusters() const

@@ -284,9 +284,11 @@ namespace fracas::core
     /// The velocity (an owned copy's) and the summed force of cluster c.
     void
     cluster_sums(std::uint32_t c, double velocity[2], double force[2]) const;
-    /// The first dof of cluster c's first owned copy.
-    std::size_t
-    first_owned_copy(std::uint32_t c) const;
+    /// The ghosts' tied copies (first dof each), whose velocity is advanced
+    /// here as their owners advance it.
+    std::vector<std::size_t> tied_ghost_dofs;
+    void
+    advance_tied_ghost_velocities(double dt);
   };
 } // namespace fracas::core
 
