@@ -107,6 +107,7 @@ namespace fracas::core
 
   void
   TimeIntegrator::cluster_sums(const std::uint32_t c,
+                               const double       *velocities,
                                double              velocity[2],
                                double              force[2]) const
   {
@@ -116,7 +117,7 @@ namespace fracas::core
     for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
       for (unsigned int d = 0; d < 2; ++d)
         {
-          velocity[d] += ties->mass[k] * v[ties->dof[k] + d];
+          velocity[d] += ties->mass[k] * velocities[ties->dof[k] + d];
           force[d] += f[ties->dof[k] + d];
         }
     velocity[0] /= ties->total_mass[c];
@@ -305,7 +306,7 @@ namespace fracas::core
         const std::uint32_t c = g.cluster;
         const double        M = ties->total_mass[c];
         double              V[2], F[2];
-        cluster_sums(c, V, F);
+        cluster_sums(c, v.data(), V, F);
         const auto  &C = g.damping;
         const double rx =
           M * V[0] - h * (C.xx * V[0] + C.xy * V[1]) + dt * F[0];
@@ -340,7 +341,7 @@ namespace fracas::core
       {
         const double M = ties->total_mass[g.cluster];
         double       V[2], F[2], n[2];
-        cluster_sums(g.cluster, V, F);
+        cluster_sums(g.cluster, v.data(), V, F);
         solve_dashpot_node(g.damping,
                            M,
                            half_step,
@@ -424,17 +425,10 @@ namespace fracas::core
     // A tied cluster's copies: the same with the cluster's mass and C.
     for (const TiedDashpot &g : tied_dashpots)
       {
-        const std::uint32_t c    = g.cluster;
-        const double        M    = ties->total_mass[c];
-        double              V[2] = {0, 0}, F[2] = {0, 0};
-        for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
-          for (unsigned int d = 0; d < 2; ++d)
-            {
-              V[d] += ties->mass[k] * v0[ties->dof[k] + d];
-              F[d] += f[ties->dof[k] + d];
-            }
-        V[0] /= M;
-        V[1] /= M;
+        const std::uint32_t c = g.cluster;
+        const double        M = ties->total_mass[c];
+        double              V[2], F[2];
+        cluster_sums(c, v0.data(), V, F);
         const auto  &C = g.damping;
         const double vx =
           V[0] + half_step / M * (C.xx * V[0] + C.xy * V[1] - F[0]);

@@ -233,15 +233,16 @@ namespace fracas::interfaces
           laws[k]->initialize(setup);
         }
     if (ledger && !ledger->volume().whole_domain)
-      if (core::NodeTies *ties =
-            laws[unsigned(core::InterfaceClass::glue)]->node_ties())
-        core::mark_inside_copies(*ties, ledger->volume().cell_inside);
-    if (ledger && !ledger->volume().whole_domain)
-      ledger->surface().initialize(offline,
-                                   ledger->volume(),
-                                   [this](std::uint32_t i) {
-                                     return law_of_interface(i);
-                                   });
+      {
+        if (core::NodeTies *ties =
+              laws[unsigned(core::InterfaceClass::glue)]->node_ties())
+          core::mark_inside_copies(*ties, ledger->volume().cell_inside);
+        ledger->surface().initialize(offline,
+                                     ledger->volume(),
+                                     [this](std::uint32_t i) {
+                                       return law_of_interface(i);
+                                     });
+      }
   }
 
   const InterfaceLaw *
@@ -251,6 +252,13 @@ namespace fracas::interfaces
     while (i >= data->interfaces.begin[k + 1])
       ++k;
     return laws[k].get();
+  }
+
+  bool
+  InterfaceSystem::ties_glue() const
+  {
+    const auto &glue = laws[unsigned(core::InterfaceClass::glue)];
+    return glue && glue->needs_vertex_ghosts();
   }
 
   const core::NodeTies *

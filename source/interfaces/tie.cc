@@ -9,8 +9,6 @@
 #include <fracas/interfaces/interface_law.h>
 
 #include <algorithm>
-#include <array>
-#include <map>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -99,6 +97,13 @@ namespace fracas::interfaces
       return &ties;
     }
 
+    /// Clusters need every cell around a vertex on each rank.
+    bool
+    needs_vertex_ghosts() const override
+    {
+      return true;
+    }
+
     void
     serialize_state(base::StateArchive &) override
     {}
@@ -145,62 +150,75 @@ namespace fracas::interfaces
       t[0] = t[1] = 0;
       if (ties.inside.empty())
         return;
-      if (surface_cluster.empty())
+      if (!surface_indexed)
         index_surface_edges();
-      const auto it = surface_cluster.find(i);
-      if (it == surface_cluster.end() || it->second[q] < 0)
+      const std::size_t  k = 2 * std::size_t(i - setup.batch.begin) + q;
+      const std::int64_t c = surface_end[k];
+      if (c < 0)
         return;
-      const std::int64_t c  = it->second[q];
-      const auto        &in = setup.data->interfaces;
-      const std::size_t  m  = 6 * std::size_t(in.cell_minus[i]);
-      const bool         minus_inside =
-        ties.inside[copy_of_dof.at(m + 2 * in.nodes[4 * std::size_t(i) + q])];
-      const double scale =
-        (minus_inside ? 1.0 : -1.0) / (surface_edges[c] * 0.5 * in.length[i]);
-      t[0] = scale * ties.inside_tie_force[2 * c];
-      t[1] = scale * ties.inside_tie_force[2 * c + 1];
+      t[0] = surface_scale[k] * ties.inside_tie_force[2 * c];
+      t[1] = surface_scale[k] * ties.inside_tie_force[2 * c + 1];
     }
 
   private:
-    /// The clusters at the ends of the batch's S_0 edges and how many S_0
-    /// edges end at each (after the fault took its vertices).
+    /**
+     * Per end of the batch's S_0 edges (after the fault took its vertices):
+     * the cluster there and the factor that turns its inside tie force into
+     * the edge's traction, +-1 / (n_c L / 2), n_c the S_0 edges ending at the
+     * cluster (those between two ghosts included), the sign + if the minus
+     * side is inside.
+     */
     void
     index_surface_edges() const
     {
       const auto &in = setup.data->interfaces;
       const auto  cluster =
         ties.cluster_of_nodes(3 * std::size_t(setup.data->cells.n_total()));
+      std::vector<std::uint8_t> inside_node(cluster.size(), 0);
       for (std::size_t k = 0; k < ties.dof.size(); ++k)
-        copy_of_dof[ties.dof[k]] = k;
+        inside_node[ties.dof[k] / 2] = ties.inside[k];
+      std::vector<double> edges(ties.n_clusters(), 0.0);
+      surface_end.assign(2 * std::size_t(setup.batch.size()), -1);
+      surface_scale.assign(surface_end.size(), 0.0);
       for (const std::uint32_t i : in.energy_surface)
         if (i >= setup.batch.begin && i < setup.batch.end)
-          {
-            std::array<std::int64_t, 2> ends;
-            for (unsigned int q = 0; q < 2; ++q)
-              {
-                ends[q] = cluster[3 * std::size_t(in.cell_minus[i]) +
-                                  in.nodes[4 * std::size_t(i) + q]];
-                if (ends[q] >= 0)
-                  surface_edges[ends[q]] += 1;
-              }
-            surface_cluster[i] = ends;
-          }
-      // The S_0 edges between two ghosts (several ranks) share the tie
-      // force of their vertices too.
+          for (unsigned int q = 0; q < 2; ++q)
+            {
+              const std::size_t node = 3 * std::size_t(in.cell_minus[i]) +
+                                       in.nodes[4 * std::size_t(i) + q];
+              surface_end[2 * std::size_t(i - setup.batch.begin) + q] =
+                cluster[node];
+              if (cluster[node] >= 0)
+                edges[cluster[node]] += 1;
+            }
       const auto &pairs = setup.data->ghost_glue_pairs;
       for (std::size_t k = 0; k < setup.data->ghost_glue_pair_on_surface.size();
            ++k)
         if (setup.data->ghost_glue_pair_on_surface[k])
           if (const std::int64_t c = cluster[pairs[2 * k]]; c >= 0)
-            surface_edges[c] += 1;
+            edges[c] += 1;
+      for (const std::uint32_t i : in.energy_surface)
+        if (i >= setup.batch.begin && i < setup.batch.end)
+          for (unsigned int q = 0; q < 2; ++q)
+            {
+              const std::size_t  k = 2 * std::size_t(i - setup.batch.begin) + q;
+              const std::int64_t c = surface_end[k];
+              if (c < 0)
+                continue;
+              const std::size_t node = 3 * std::size_t(in.cell_minus[i]) +
+                                       in.nodes[4 * std::size_t(i) + q];
+              surface_scale[k] = (inside_node[node] ? 1.0 : -1.0) /
+                                 (edges[c] * 0.5 * in.length[i]);
+            }
+      surface_indexed = true;
     }
 
     core::NodeTies                       ties;
     std::unique_ptr<core::GhostExchange> force_exchange;
-    mutable std::map<std::uint32_t, std::array<std::int64_t, 2>>
-                                               surface_cluster;
-    mutable std::map<std::int64_t, double>     surface_edges;
-    mutable std::map<std::size_t, std::size_t> copy_of_dof;
+    // The S_0 ends (index_surface_edges(), built at the first use).
+    mutable bool                      surface_indexed = false;
+    mutable std::vector<std::int64_t> surface_end;
+    mutable std::vector<double>       surface_scale;
   };
 
   FRACAS_REGISTER_GLUE_LAW(

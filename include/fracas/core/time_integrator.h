@@ -281,9 +281,13 @@ namespace fracas::core
     /// Groups the dashpots of tied copies by cluster (from the couplings).
     void
     group_tied_dashpots();
-    /// The velocity (an owned copy's) and the summed force of cluster c.
+    /// Cluster c's mass-averaged velocity (of @p velocities, 6 per cell) and
+    /// its summed force.
     void
-    cluster_sums(std::uint32_t c, double velocity[2], double force[2]) const;
+    cluster_sums(std::uint32_t c,
+                 const double *velocities,
+                 double        velocity[2],
+                 double        force[2]) const;
     /// The ghosts' tied copies (first dof each), whose velocity is advanced
     /// here as their owners advance it.
     std::vector<std::size_t> tied_ghost_dofs;

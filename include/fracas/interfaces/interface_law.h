@@ -127,6 +127,14 @@ namespace fracas::interfaces
       return false;
     }
 
+    /// True if the law needs, on each rank, every cell around each vertex
+    /// of its owned cells (vertex ghosts; known after parse_parameters()).
+    virtual bool
+    needs_vertex_ghosts() const
+    {
+      return false;
+    }
+
     /// True if add_forces() reads ForceInput::cell_stress.
     virtual bool
     needs_cell_stress() const

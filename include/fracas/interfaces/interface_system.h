@@ -62,10 +62,7 @@ namespace fracas::interfaces
     /// data then needs vertex ghosts on several ranks, and the fault's rank
     /// every cell at a fault vertex.
     bool
-    ties_glue() const
-    {
-      return glue_name == "tie";
-    }
+    ties_glue() const;
 
     /// The law of interface i (by its class).
     const InterfaceLaw *
