@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
 namespace fracas::core
 {
@@ -59,8 +60,27 @@ namespace fracas::core
     ties.begin.assign(size.size() + 1, 0);
     for (std::size_t c = 0; c < size.size(); ++c)
       ties.begin[c + 1] = ties.begin[c] + size[c];
+    // The pairs of each cluster, in their given order.
+    ties.pair_begin.assign(size.size() + 1, 0);
+    for (const auto &[a, b] : pairs)
+      ++ties.pair_begin[cluster[a] + 1];
+    for (std::size_t c = 0; c < size.size(); ++c)
+      ties.pair_begin[c + 1] += ties.pair_begin[c];
+    ties.pair_node.resize(2 * pairs.size());
+    std::vector<std::uint32_t> next_pair(ties.pair_begin.begin(),
+                                         ties.pair_begin.end() - 1);
+    for (const auto &[a, b] : pairs)
+      {
+        const std::uint32_t k     = next_pair[cluster[a]]++;
+        ties.pair_node[2 * k]     = a;
+        ties.pair_node[2 * k + 1] = b;
+      }
+    ties.pair_released.assign(pairs.size(), 0);
+    ties.n_components.assign(size.size(), 1);
+    ties.held.assign(size.size(), 0);
     ties.dof.resize(ties.begin.back());
     ties.mass.resize(ties.begin.back());
+    ties.component.assign(ties.begin.back(), 0);
     ties.total_mass.assign(size.size(), 0.0);
     std::vector<std::uint32_t> next(ties.begin.begin(), ties.begin.end() - 1);
     for (std::uint32_t j = 0; j < n_nodes; ++j)
@@ -74,6 +94,81 @@ namespace fracas::core
     return ties;
   }
 
+  std::int64_t
+  NodeTies::find_pair(const std::uint32_t c,
+                      const std::uint32_t a,
+                      const std::uint32_t b) const
+  {
+    for (std::uint32_t k = pair_begin[c]; k < pair_begin[c + 1]; ++k)
+      if ((pair_node[2 * k] == a && pair_node[2 * k + 1] == b) ||
+          (pair_node[2 * k] == b && pair_node[2 * k + 1] == a))
+        return k;
+    return -1;
+  }
+
+  bool
+  NodeTies::release_pair(const std::uint32_t c, const std::uint32_t k)
+  {
+    if (held[c] || pair_released[k])
+      return false;
+    pair_released[k]      = 1;
+    const std::uint32_t n = begin[c + 1] - begin[c];
+    if (n > 255)
+      throw std::logic_error("A tied cluster of more than 255 copies.");
+    // The copies' local indices, then the components of the unreleased
+    // pairs, numbered in the order of their first copies.
+    const auto local = [&](const std::uint32_t node) {
+      std::uint32_t m = 0;
+      while (dof[begin[c] + m] / 2 != node)
+        ++m;
+      return m;
+    };
+    std::vector<std::uint32_t> parent(n);
+    std::iota(parent.begin(), parent.end(), 0u);
+    for (std::uint32_t q = pair_begin[c]; q < pair_begin[c + 1]; ++q)
+      if (!pair_released[q])
+        {
+          const std::uint32_t ra = find_root(parent, local(pair_node[2 * q])),
+                              rb =
+                                find_root(parent, local(pair_node[2 * q + 1]));
+          if (ra != rb)
+            parent[std::max(ra, rb)] = std::min(ra, rb);
+        }
+    std::vector<std::int32_t> label(n, -1);
+    std::uint32_t             count = 0;
+    for (std::uint32_t m = 0; m < n; ++m)
+      {
+        const std::uint32_t r = find_root(parent, m);
+        if (label[r] < 0)
+          label[r] = std::int32_t(count++);
+        component[begin[c] + m] = std::uint8_t(label[r]);
+      }
+    n_components[c] = std::uint8_t(count);
+    return true;
+  }
+
+  void
+  NodeTies::equalize_components(const std::uint32_t c, double *force) const
+  {
+    // At most 255 components (release_pair()).
+    double             sums[3 * 256];
+    const unsigned int n = n_components[c];
+    std::fill(sums, sums + 3 * n, 0.0);
+    for (std::uint32_t k = begin[c]; k < begin[c + 1]; ++k)
+      {
+        double *s = &sums[3 * component[k]];
+        s[0] += force[dof[k]];
+        s[1] += force[dof[k] + 1];
+        s[2] += mass[k];
+      }
+    for (std::uint32_t k = begin[c]; k < begin[c + 1]; ++k)
+      {
+        const double *s   = &sums[3 * component[k]];
+        force[dof[k]]     = mass[k] * (s[0] / s[2]);
+        force[dof[k] + 1] = mass[k] * (s[1] / s[2]);
+      }
+  }
+
   void
   sort_copies(NodeTies &ties, const std::vector<std::uint64_t> &key)
   {
@@ -83,13 +178,18 @@ namespace fracas::core
         for (std::uint32_t k = ties.begin[c]; k < ties.begin[c + 1]; ++k)
           order.emplace_back(key[ties.dof[k] / 2], k);
         std::sort(order.begin(), order.end());
-        std::vector<std::size_t> dof;
-        std::vector<double>      mass;
+        std::vector<std::size_t>  dof;
+        std::vector<double>       mass;
+        std::vector<std::uint8_t> component;
         for (const auto &entry : order)
           {
             dof.push_back(ties.dof[entry.second]);
             mass.push_back(ties.mass[entry.second]);
+            component.push_back(ties.component[entry.second]);
           }
+        std::copy(component.begin(),
+                  component.end(),
+                  ties.component.begin() + ties.begin[c]);
         ties.key.resize(ties.dof.size());
         for (std::size_t m = 0; m < order.size(); ++m)
           ties.key[ties.begin[c] + m] = order[m].first;
@@ -130,6 +230,7 @@ namespace fracas::core
     {
       NodeTies kept;
       kept.begin.push_back(0);
+      kept.pair_begin.push_back(0);
       for (std::uint32_t c = 0; c < ties.n_clusters(); ++c)
         if (!drop[c])
           {
@@ -137,11 +238,23 @@ namespace fracas::core
               {
                 kept.dof.push_back(ties.dof[k]);
                 kept.mass.push_back(ties.mass[k]);
+                kept.component.push_back(ties.component[k]);
                 if (!ties.key.empty())
                   kept.key.push_back(ties.key[k]);
               }
+            for (std::uint32_t k = ties.pair_begin[c];
+                 k < ties.pair_begin[c + 1];
+                 ++k)
+              {
+                kept.pair_node.push_back(ties.pair_node[2 * k]);
+                kept.pair_node.push_back(ties.pair_node[2 * k + 1]);
+                kept.pair_released.push_back(ties.pair_released[k]);
+              }
             kept.begin.push_back(kept.dof.size());
+            kept.pair_begin.push_back(kept.pair_released.size());
             kept.total_mass.push_back(ties.total_mass[c]);
+            kept.n_components.push_back(ties.n_components[c]);
+            kept.held.push_back(ties.held[c]);
           }
       return kept;
     }

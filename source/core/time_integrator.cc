@@ -74,7 +74,10 @@ namespace fracas::core
             g.damping.xy += d[2];
           }
         if (g.damping.xx != 0 || g.damping.yy != 0 || g.damping.xy != 0)
-          tied_dashpots.push_back(std::move(g));
+          {
+            couplings.hold_tied_cluster(c);
+            tied_dashpots.push_back(std::move(g));
+          }
         for (std::uint32_t k = ties->begin[c]; k < ties->begin[c + 1]; ++k)
           if (ties->dof[k] / dofs_per_cell >= data.cells.n_owned)
             tied_ghost_dofs.push_back(ties->dof[k]);

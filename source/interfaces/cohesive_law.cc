@@ -6,6 +6,7 @@
 
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
+#include <fracas/core/node_ties.h>
 #include <fracas/interfaces/point_law.h>
 #include <fracas/laws/cohesive_point.h>
 
@@ -13,6 +14,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
+#include <utility>
 
 namespace fracas::interfaces
 {
@@ -71,7 +74,21 @@ namespace fracas::interfaces
         "100",
         Patterns::Double(1e-3, 1e8),
         "k h / E of the elastic loading, normal and shear [-] (enters the "
-        "stable time step).");
+        "stable time step). With Insertion = extrinsic: the springs of an "
+        "edge once it has failed (contact, sticking friction, the cohesion "
+        "from its peak on).");
+      prm.declare_entry(
+        "Insertion",
+        "intrinsic",
+        Patterns::Selection("intrinsic|extrinsic"),
+        "intrinsic: every breakable edge is a spring from the start (the "
+        "paper's FDEM, elastic loading to the peak); extrinsic: an intact "
+        "edge is tied by the glue (Glue law = tie) until the mean of its two "
+        "cells' stresses reaches the strength (sigma_n >= C_I^p or |tau| >= "
+        "C_II^p + f_s max(0, -sigma_n)), and the cohesive law then takes "
+        "over from that traction, at its peak (the stiff limit of the "
+        "elastic loading: no loading compliance, no loading energy). One "
+        "rank only, for now.");
     }
 
     void
@@ -92,6 +109,36 @@ namespace fracas::interfaces
           (void)parse_expression(parameter_names[k], expressions[k], constants);
         }
       loading_factor = prm.get_double("Elastic loading factor");
+      extrinsic      = prm.get("Insertion") == "extrinsic";
+    }
+
+    bool
+    ties_until_failure() const override
+    {
+      return extrinsic;
+    }
+
+    /// The extrinsic insertion's criterion reads the cells' stresses.
+    bool
+    needs_cell_stress() const override
+    {
+      return extrinsic;
+    }
+
+    void
+    add_forces(const ForceInput &input, double *force) override
+    {
+      cell_stress = input.cell_stress;
+      PointLaw::add_forces(input, force);
+    }
+
+    /// A tied edge has no spring compliance.
+    std::array<double, 2>
+    intact_stiffness(const std::uint32_t i) const override
+    {
+      if (extrinsic)
+        return {{0, 0}};
+      return PointLaw::intact_stiffness(i);
     }
 
     /// (dashpot_work only where the dashpot acts: PointLaw adds it.)
@@ -121,6 +168,11 @@ namespace fracas::interfaces
       // its state and the frame's tractions.)
       const std::size_t per_point =
         1 + (uniform_stress ? 0 : 2 * 8) + (dashpot_on ? 4 * 8 : 0);
+      if (extrinsic)
+        // A tied interface: cells, normal, both cells' stresses, its flag,
+        // the points' initial tractions.
+        return std::size_t(setup.batch.size()) * (8 + 2 * 8 + 6 * 8 + 1) +
+               points->n() * 2 * 8;
       return std::size_t(setup.batch.size()) * (8 + 4 + 2 * 8 + 8 + 8) +
              points->n() * per_point;
     }
@@ -151,7 +203,8 @@ namespace fracas::interfaces
                               return c.damage_delay > 0;
                             });
       largest_opening.assign(delayed ? n : 0, 0.0);
-      pristine.assign(n, 1);
+      pristine.assign(n, extrinsic ? 0 : 1);
+      initialize_extrinsic();
       check_uniform_stress();
       initialize_quiet_points();
       add_field(Field::damage, &damage);
@@ -179,9 +232,16 @@ namespace fracas::interfaces
              {"damage_type", &damage_type},
              {"activation", &activation},
              {"dashpot_jump", &dashpot_jump},
-             {"largest_opening", &largest_opening}})
+             {"largest_opening", &largest_opening},
+             {"offset", &offset}})
         archive.io_fixed(name, *values);
       archive.io_fixed("quiet", quiet);
+      archive.io_fixed("tied", tied);
+      // (A restored run releases the ties of its failed edges again.)
+      if (extrinsic)
+        for (std::size_t b = 0; b < tied.size(); ++b)
+          if (!tied[b])
+            release_ties(b);
       for (std::size_t p = 0; p < pristine.size(); ++p)
         update_pristine(p);
     }
@@ -215,6 +275,47 @@ namespace fracas::interfaces
         add_dashpot(
           p, opening, slip, points->nx[p], points->ny[p], 1 - damage[p], t);
       return t;
+    }
+
+    /**
+     * The extrinsic insertion (run_point_loop, before the shortcut): true
+     * while interface i (the batch's b-th) is tied and the mean of its two
+     * cells' stresses, with sigma0, stays within the intact strength at
+     * each point (the glue's ties hold it: no force here). At the first
+     * point beyond it, the interface fails: its ties are released, each
+     * point's springs start from the traction there (release()), and false
+     * lets the points take over from this step on.
+     */
+    bool
+    tied_interface(const std::uint32_t  i,
+                   const std::size_t    b,
+                   const InterfaceJump &jump)
+    {
+      if (!extrinsic || !tied[b])
+        return false;
+      const core::Interfaces &in = setup.data->interfaces;
+      const double *sm = cell_stress + 3 * std::size_t(in.cell_minus[i]),
+                   *sp = cell_stress + 3 * std::size_t(in.cell_plus[i]);
+      const double nx = jump.nx, ny = jump.ny;
+      const double sxx = 0.5 * (sm[0] + sp[0]), syy = 0.5 * (sm[1] + sp[1]),
+                   sxy = 0.5 * (sm[2] + sp[2]);
+      const double tx = sxx * nx + sxy * ny, ty = sxy * nx + syy * ny;
+      // The change of traction on the minus side, normal and along
+      // t = (n_y, -n_x).
+      const double       dn = tx * nx + ty * ny, ds = tx * ny - ty * nx;
+      const unsigned int nq    = points->n_per_interface;
+      bool               fails = false;
+      for (unsigned int q = 0; q < nq; ++q)
+        {
+          const std::size_t p = b * nq + q;
+          fails               = fails || beyond_intact_strength(p,
+                                                  frame.sigma_n0[p] + dn,
+                                                  frame.tau0[p] + ds);
+        }
+      if (!fails)
+        return true;
+      release(b, dn, ds);
+      return false;
     }
 
     /**
@@ -365,8 +466,10 @@ namespace fracas::interfaces
     void
     initialize_quiet_points()
     {
-      quiet.assign(setup.ledger ? points->n() : 0, 1);
-      if (quiet.empty())
+      // (Extrinsic: a point leaves its ties with an offset jump, not on the
+      // closed form's branch from a zero jump: none is quiet.)
+      quiet.assign(setup.ledger ? points->n() : 0, extrinsic ? 0 : 1);
+      if (quiet.empty() || extrinsic)
         return;
       const unsigned int nq = points->n_per_interface;
       for (const std::uint32_t i : setup.data->interfaces.energy_surface)
@@ -491,8 +594,122 @@ namespace fracas::interfaces
     void
     update_pristine(const std::size_t p)
     {
-      pristine[p] = damage[p] == 0 &&
+      // (Extrinsic: a point the ties do not hold has failed: never pristine.)
+      pristine[p] = !extrinsic && damage[p] == 0 &&
                     (!delayed || (damage_one[p] == 0 && damage_two[p] == 0));
+    }
+
+    /// The intact strength of the extrinsic insertion, exceeded by the
+    /// total tractions: sigma_n >= C_I^p, or |tau| >= C_II^p + f_s
+    /// max(0, -sigma_n) (the law's peaks at D = 0).
+    bool
+    beyond_intact_strength(const std::size_t p,
+                           const double      normal,
+                           const double      shear) const
+    {
+      const laws::CohesiveParameters &c = parameters(p);
+      return normal >= c.tensile_strength ||
+             std::abs(shear) >=
+               c.shear_strength + c.static_friction * std::max(0.0, -normal);
+    }
+
+    /**
+     * The extrinsic insertion of interface b, whose mean cell stress changes
+     * the tractions by @p dn, @p ds: per point, the jump at which the
+     * springs give the total tractions there (slip tau / k_t; opening
+     * sigma_n / k_n in compression, in tension x delta_I^{c,e} with
+     * C_I^p (2x - x^2) = min(sigma_n, C_I^p), the quadratic loading's), then
+     * the ties of its two ends released.
+     */
+    void
+    release(const std::size_t b, const double dn, const double ds)
+    {
+      tied[b]               = 0;
+      const double       k  = stiffness[b];
+      const unsigned int nq = points->n_per_interface;
+      for (unsigned int q = 0; q < nq; ++q)
+        {
+          const std::size_t               p      = b * nq + q;
+          const laws::CohesiveParameters &c      = parameters(p);
+          const double                    normal = frame.sigma_n0[p] + dn;
+          offset[2 * p + 1]                      = (frame.tau0[p] + ds) / k;
+          if (normal < 0)
+            offset[2 * p] = normal / k;
+          else
+            {
+              const double r = std::min(1.0, normal / c.tensile_strength);
+              offset[2 * p] =
+                (1 - std::sqrt(1 - r)) * 2 * c.tensile_strength / k;
+            }
+        }
+      release_ties(b);
+    }
+
+    /// Releases the ties of interface b's two ends (those the fault, an
+    /// absorbing boundary or S_0 holds stay).
+    void
+    release_ties(const std::size_t b)
+    {
+      if (tie_slot.empty())
+        index_tie_slots();
+      for (unsigned int e = 0; e < 2; ++e)
+        if (const auto [c, k] = tie_slot[2 * b + e]; c >= 0)
+          setup.ties->release_pair(std::uint32_t(c), std::uint32_t(k));
+    }
+
+    /**
+     * Per end of each interface, its cluster and pair in the glue's ties
+     * (-1: a split-node fault took its cluster). Built at the first release,
+     * after the fault took the clusters at its vertices. (The integrator
+     * holds the clusters of the absorbing boundary's dashpots, solved per
+     * cluster.)
+     */
+    void
+    index_tie_slots()
+    {
+      core::NodeTies         &ties = *setup.ties;
+      const core::Interfaces &in   = setup.data->interfaces;
+      const auto              cluster =
+        ties.cluster_of_nodes(3 * std::size_t(setup.data->cells.n_total()));
+      // The clusters of S_0's vertices (inside and outside copies) too: the
+      // budget's work through S_0 takes their tie force whole.
+      if (!ties.inside.empty())
+        for (std::uint32_t c = 0; c < ties.n_clusters(); ++c)
+          for (std::uint32_t k = ties.begin[c] + 1; k < ties.begin[c + 1]; ++k)
+            if (ties.inside[k] != ties.inside[ties.begin[c]])
+              ties.held[c] = 1;
+      tie_slot.assign(2 * std::size_t(setup.batch.size()), {-1, -1});
+      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+        for (unsigned int e = 0; e < 2; ++e)
+          {
+            const std::uint8_t *n  = &in.nodes[4 * std::size_t(i)];
+            const std::uint32_t a  = 3 * in.cell_minus[i] + n[e],
+                                pl = 3 * in.cell_plus[i] + n[2 + e];
+            const std::int64_t c   = cluster[a];
+            if (c < 0)
+              continue;
+            const std::int64_t k = ties.find_pair(std::uint32_t(c), a, pl);
+            if (k < 0)
+              throw std::logic_error("A tied breakable edge without its pair.");
+            tie_slot[2 * std::size_t(i - setup.batch.begin) + e] = {c, k};
+          }
+    }
+
+    /// Extrinsic: every interface tied; one rank only, for now.
+    void
+    initialize_extrinsic()
+    {
+      tied.assign(extrinsic ? setup.batch.size() : 0, 1);
+      offset.assign(extrinsic ? 2 * points->n() : 0, 0.0);
+      if (!extrinsic)
+        return;
+      if (!setup.ties)
+        throw std::logic_error("Extrinsic insertion without the glue's ties.");
+      int ranks = 1;
+      MPI_Comm_size(setup.communicator, &ranks);
+      require(ranks == 1,
+              parameter("Insertion") +
+                " = extrinsic runs on one rank only (not yet on several).");
     }
 
     /**
@@ -557,8 +774,12 @@ namespace fracas::interfaces
                                 delayed ? largest_opening[p] : 0.0};
       // The elastic jump from the stress-free state: the initial tractions
       // are carried by an initial elastic opening and slip.
-      const double total_opening     = frame.sigma_n0[p] / k + opening,
-                   total_slip        = frame.tau0[p] / k + slip;
+      // (Extrinsic: the jump at the insertion that gives its traction.)
+      const double total_opening =
+                     (extrinsic ? offset[2 * p] : frame.sigma_n0[p] / k) +
+                     opening,
+                   total_slip =
+                     (extrinsic ? offset[2 * p + 1] : frame.tau0[p] / k) + slip;
       const laws::CohesiveTraction t = laws::cohesive_point_traction(
         law, total_opening, total_slip, time_step, state);
       if (state.damage > 0 && std::isnan(activation[p]))
@@ -666,6 +887,15 @@ namespace fracas::interfaces
     // Per point, with accounting: 1 while its W and work on the cells are
     // kept in closed form (see bring_accounts_up_to_date()).
     std::vector<std::uint8_t> quiet;
+    // The extrinsic insertion: per interface 1 while the glue's ties hold
+    // it, per point the jump (opening, slip) at which its springs gave the
+    // traction at the insertion, per interface end its cluster and pair in
+    // the ties; the cells' stresses of this step.
+    bool                                               extrinsic = false;
+    std::vector<std::uint8_t>                          tied;
+    std::vector<double>                                offset;
+    std::vector<std::pair<std::int64_t, std::int64_t>> tie_slot;
+    const double                                      *cell_stress = nullptr;
     // The initial stress, if uniform and used by linear_interface().
     bool                             uniform_stress = false;
     core::InitialStressField::Tensor uniform_sigma0 = {{0, 0, 0}};

@@ -183,8 +183,15 @@ namespace fracas::interfaces
                               energy::Ledger                 *energy_ledger,
                               const MPI_Comm                  communicator)
   {
-    data   = &offline;
-    ledger = energy_ledger;
+    data                      = &offline;
+    ledger                    = energy_ledger;
+    const auto &breakable     = laws[unsigned(core::InterfaceClass::breakable)];
+    const bool  tie_breakable = breakable && breakable->ties_until_failure();
+    if (tie_breakable)
+      require(ties_glue(),
+              "Interfaces/" + breakable_name +
+                "/Insertion = extrinsic ties the intact breakable edges: it "
+                "needs Interfaces/Glue law = tie.");
     // The glue first: a split-node fault takes over the glue's ties at its
     // vertices.
     for (const unsigned int k : {unsigned(core::InterfaceClass::glue),
@@ -209,6 +216,15 @@ namespace fracas::interfaces
                                 offline.interfaces.begin[k + 1]};
           setup.ledger       = ledger;
           setup.communicator = communicator;
+          if (tie_breakable && c == core::InterfaceClass::glue)
+            setup.tied_breakable = {
+              offline.interfaces
+                .begin[unsigned(core::InterfaceClass::breakable)],
+              offline.interfaces
+                .begin[unsigned(core::InterfaceClass::breakable) + 1]};
+          if (tie_breakable && c == core::InterfaceClass::breakable)
+            setup.ties =
+              laws[unsigned(core::InterfaceClass::glue)]->node_ties();
           if (c != core::InterfaceClass::glue && laws[k]->split_nodes())
             {
               core::add_vertex_point_geometry(offline, c);
@@ -266,6 +282,12 @@ namespace fracas::interfaces
   {
     const auto &glue = laws[unsigned(core::InterfaceClass::glue)];
     return glue ? glue->node_ties() : nullptr;
+  }
+
+  void
+  InterfaceSystem::hold_tied_cluster(const std::uint32_t c)
+  {
+    laws[unsigned(core::InterfaceClass::glue)]->node_ties()->held[c] = 1;
   }
 
   bool

@@ -52,6 +52,15 @@ namespace fracas::interfaces
           pairs.emplace_back(m + n[0], p + n[2]);
           pairs.emplace_back(m + n[1], p + n[3]);
         }
+      // The breakable edges tied until their law releases them.
+      for (std::uint32_t i = s.tied_breakable.begin; i < s.tied_breakable.end;
+           ++i)
+        {
+          const std::uint32_t m = 3 * in.cell_minus[i], p = 3 * in.cell_plus[i];
+          const std::uint8_t *n = &in.nodes[4 * std::size_t(i)];
+          pairs.emplace_back(m + n[0], p + n[2]);
+          pairs.emplace_back(m + n[1], p + n[3]);
+        }
       // The glue edges between two ghosts (vertex ghosts, several ranks).
       for (std::size_t k = 0; k + 1 < d.ghost_glue_pairs.size(); k += 2)
         pairs.emplace_back(d.ghost_glue_pairs[k], d.ghost_glue_pairs[k + 1]);

@@ -23,6 +23,14 @@ fracas_test(checkpoint/tie-restart-same-bytes ${RESTART} --work restart-tie --in
   --set "Mesh/Rectangle/Fault element size=200" --set "Output/Interval=0.5"
   --set "Postprocessors/List of postprocessors=energy, fault, stations, visualization"
   --set "Interfaces/Glue law=tie")
+# The extrinsic insertion (its released ties rebuilt from the failed edges
+# at the restart), on one rank.
+fracas_test(checkpoint/extrinsic-restart-same-bytes ${RESTART} --work restart-extrinsic --interval 0.07
+  --stop-set "Time/End time=0.11" --min-files 10 -- ${FRACAS} ${FRAGMENTS}
+  --set "Postprocessors/List of postprocessors=energy, energy budget, fractures, fracture statistics, visualization"
+  --set "Postprocessors/fracture statistics/Profile positions=100, 200"
+  --set "Postprocessors/fracture statistics/Profile half-width=50"
+  --set "Interfaces/Glue law=tie" --set "Interfaces/cohesive/Insertion=extrinsic")
 fracas_test(checkpoint/damage-restart-same-bytes ${RESTART} --work restart-damage --interval 0.07
   --stop-set "Time/End time=0.11" --min-files 10 -- ${RESTART_DAMAGE})
 fracas_test(checkpoint/sigterm-restart-same-bytes ${RESTART} --work restart-sigterm --signal --after 10

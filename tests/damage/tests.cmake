@@ -9,6 +9,18 @@ set(DAMAGE ${CMAKE_CURRENT_LIST_DIR})
 fracas_run(damage/mode-one-plate-run output-mode-one ${FRACAS} ${DAMAGE}/mode-one-plate.prm --output output-mode-one)
 fracas_check(damage/mode-one-plate damage/mode-one-plate-run ${CHECK} damage-plate --plate-mode one
   --fracture-energy 1e4 output-mode-one)
+# The same plate with the law inserted at the peak (Insertion = extrinsic:
+# intact edges tied until the mean cell stress reaches C_I^p): every edge
+# breaks, the mode I work is G_IC x length, and nothing else works on the
+# interfaces (the intrinsic law adds its loading's 4/3 C_I^p^2 / k_n, 4 %).
+set(EXTRINSIC --set "Interfaces/Glue law=tie" --set "Interfaces/cohesive/Insertion=extrinsic")
+fracas_run(damage/mode-one-plate-extrinsic-run output-mode-one-extrinsic ${FRACAS} ${DAMAGE}/mode-one-plate.prm
+  ${EXTRINSIC} --output output-mode-one-extrinsic)
+fracas_check(damage/mode-one-plate-extrinsic damage/mode-one-plate-extrinsic-run ${CHECK} damage-plate
+  --plate-mode one --fracture-energy 1e4 --extrinsic output-mode-one-extrinsic)
+# ... and the check can fail: the intrinsic plate's loading energy.
+fracas_must_fail(damage/mode-one-plate-intrinsic-has-loading-energy damage/mode-one-plate-run
+  "no loading energy" ${CHECK} damage-plate --plate-mode one --fracture-energy 1e4 --extrinsic output-mode-one)
 fracas_run(damage/mode-two-plate-run output-mode-two ${FRACAS} ${DAMAGE}/mode-two-plate.prm --output output-mode-two)
 fracas_check(damage/mode-two-plate damage/mode-two-plate-run ${CHECK} damage-plate --plate-mode two
   --fracture-energy 1e4 --sigma 20e6 --fs 0.6 --fd 0.2 --dc 1e-3 output-mode-two)

@@ -37,7 +37,7 @@ Subcommands (the command to test follows `--`):
                                            two meshes of one damage case agree
                                            (the along-fault width over A-B R_0,
                                            at most F of its columns at the band)
-  damage-plate --plate-mode one|two --fracture-energy G [--sigma S --fs F --fd F --dc D] DIR
+  damage-plate --plate-mode one|two --fracture-energy G [--sigma S --fs F --fd F --dc D] [--extrinsic] DIR
                                            every breakable interface broke (D >=
                                            0.99), the mode's cohesive work is G x
                                            the broken length; in mode two also the
@@ -380,6 +380,14 @@ def damage_plate(args):
     check(abs(work - expected) <= 0.01 * expected,
           f"mode {args.plate_mode} cohesive work {work:.6g} J/m = G_{'I' if args.plate_mode == 'one' else 'II'}C x "
           f"{broken:g} m = {expected:.6g} J/m within 1 % ({(work - expected) / expected:.2e})")
+    if args.extrinsic:
+        # Inserted at the peak: no elastic loading stores or takes work, so
+        # the interfaces' whole work is the cohesion's (the intrinsic law
+        # adds its loading's 4/3 C_I^p^2 / k_n per length in mode I).
+        total = float(last["breakable_work"])
+        check(abs(total - work) <= 1e-3 * work,
+              f"extrinsic: the interfaces' whole work {total:.6g} J/m is the cohesive work within 1e-3 "
+              f"({(total - work) / work:.2e}): no loading energy")
     if args.plate_mode == "two":
         slip = sum(float(r["length"]) * float(r["slip"]) for r in fractures)
         heat, friction = float(last["breakable_heat"]), float(last["breakable_frictional_work"])
@@ -779,6 +787,8 @@ def main():
     parser.add_argument("--signal", choices=["TERM", "KILL"], default="TERM")
     parser.add_argument("--min-files", type=int, default=1)
     parser.add_argument("--plate-mode", choices=["one", "two"])
+    parser.add_argument("--extrinsic", action="store_true",
+                        help="damage-plate: the law inserted at the peak (no loading energy)")
     parser.add_argument("--end-time", type=float)
     parser.add_argument("--max-speed", type=float, default=math.inf)
     parser.add_argument("--max-interpenetration", type=float)

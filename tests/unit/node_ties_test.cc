@@ -119,3 +119,67 @@ TEST(NodeTies, AClusterOnBothSidesWeldsTheVertex)
   EXPECT_EQ(side_nodes(p, 1), (std::vector<std::size_t>{0, 2, 5}));
   EXPECT_EQ(t.n_clusters(), 0u);
 }
+
+TEST(NodeTies, ReleasingAPairOfARingSplitsItOnlyAtTheSecondCut)
+{
+  // An interior vertex: 4 copies in a ring 0-1-2-3-0 (a crack tip stays
+  // closed: one cut pair leaves the ring joined; a second one splits it).
+  const std::vector<double> mass = {1, 2, 3, 4};
+  NodeTies                  t =
+    fracas::core::make_node_ties(4,
+                                 Pairs{{0, 1}, {1, 2}, {2, 3}, {3, 0}},
+                                 mass);
+  ASSERT_EQ(t.n_clusters(), 1u);
+  const std::int64_t cut_01 = t.find_pair(0, 1, 0),
+                     cut_23 = t.find_pair(0, 2, 3);
+  ASSERT_GE(cut_01, 0);
+  ASSERT_GE(cut_23, 0);
+  EXPECT_EQ(t.find_pair(0, 0, 2), -1);
+  EXPECT_TRUE(t.release_pair(0, std::uint32_t(cut_01)));
+  EXPECT_FALSE(t.release_pair(0, std::uint32_t(cut_01))); // released already
+  EXPECT_EQ(t.n_components[0], 1u);
+  EXPECT_TRUE(t.release_pair(0, std::uint32_t(cut_23)));
+  ASSERT_EQ(t.n_components[0], 2u); // {0, 3} and {1, 2}
+  EXPECT_EQ(t.component[0], t.component[3]);
+  EXPECT_EQ(t.component[1], t.component[2]);
+  EXPECT_NE(t.component[0], t.component[1]);
+  // Each component gets its own acceleration; the total force is kept.
+  std::vector<double> f = {1, 0, 2, 0, 4, 0, 8, 0};
+  t.equalize(f.data());
+  EXPECT_NEAR(f[0] / 1, 9.0 / 5, 1e-15);
+  EXPECT_NEAR(f[6] / 4, 9.0 / 5, 1e-15);
+  EXPECT_NEAR(f[2] / 2, 6.0 / 5, 1e-15);
+  EXPECT_NEAR(f[4] / 3, 6.0 / 5, 1e-15);
+}
+
+TEST(NodeTies, AHeldClusterIsNotReleased)
+{
+  NodeTies t = fracas::core::make_node_ties(2, Pairs{{0, 1}}, {1, 1});
+  t.held[0]  = 1;
+  EXPECT_FALSE(t.release_pair(0, 0));
+  EXPECT_EQ(t.n_components[0], 1u);
+  std::vector<double> f = {2, 0, 0, 0};
+  t.equalize(f.data());
+  EXPECT_DOUBLE_EQ(f[0], 1.0);
+  EXPECT_DOUBLE_EQ(f[2], 1.0);
+}
+
+TEST(NodeTies, ReleasedPairsSurviveTheHandOverToTheFault)
+{
+  // Cluster {0, 5} goes to the fault; {6, 7, 8} keeps its released pair.
+  NodeTies t =
+    fracas::core::make_node_ties(10,
+                                 Pairs{{0, 5}, {6, 7}, {7, 8}, {8, 6}},
+                                 std::vector<double>(10, 1.0));
+  const std::int64_t k = t.find_pair(1, 6, 7);
+  ASSERT_GE(k, 0);
+  t.release_pair(1, std::uint32_t(k));
+  auto p = one_fault_vertex();
+  fracas::core::hand_vertex_clusters_to_fault(p, t);
+  ASSERT_EQ(t.n_clusters(), 1u);
+  EXPECT_EQ(t.pair_begin, (std::vector<std::uint32_t>{0, 3}));
+  const std::int64_t after = t.find_pair(0, 7, 6);
+  ASSERT_GE(after, 0);
+  EXPECT_EQ(t.pair_released[after], 1u);
+  EXPECT_EQ(t.n_components[0], 1u);
+}

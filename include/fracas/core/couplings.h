@@ -78,6 +78,14 @@ namespace fracas::core
     {
       return nullptr;
     }
+
+    /// Keeps cluster c of node_ties() whole (a breakable law does not
+    /// release its pairs): the integrator solves its dashpots as one.
+    virtual void
+    hold_tied_cluster(const std::uint32_t c)
+    {
+      (void)c;
+    }
   };
 } // namespace fracas::core
 

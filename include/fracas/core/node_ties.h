@@ -29,6 +29,20 @@ namespace fracas::core
     /// The copy's global key (sort_copies(); empty before).
     std::vector<std::uint64_t> key;
 
+    /**
+     * The pairs that join cluster c: [pair_begin[c], pair_begin[c + 1]),
+     * each by its two nodes (dof / 2) in pair_node. A released pair no
+     * longer ties (release_pair(): a breakable edge inserted as a crack).
+     */
+    std::vector<std::uint32_t> pair_begin, pair_node;
+    std::vector<std::uint8_t>  pair_released;
+    /// Per copy, its component within its cluster: the copies that the
+    /// unreleased pairs still join (0 until a pair is released).
+    std::vector<std::uint8_t> component;
+    /// Per cluster, the number of its components (1 until a release splits
+    /// it), and 1 if its pairs may not be released (held).
+    std::vector<std::uint8_t> n_components, held;
+
     std::uint32_t
     n_clusters() const
     {
@@ -49,12 +63,31 @@ namespace fracas::core
     std::vector<std::uint8_t>   inside;
     mutable std::vector<double> inside_tie_force;
 
-    /// f_c = m_c sum f / sum m on every tied copy.
+    /// The pair of cluster c that joins nodes a and b (either order), or -1.
+    std::int64_t
+    find_pair(std::uint32_t c, std::uint32_t a, std::uint32_t b) const;
+
+    /**
+     * Releases pair k (of cluster c) unless c is held or k is released
+     * already: the cluster's components become those that its other
+     * unreleased pairs join, each moving on its own from then on. Returns
+     * whether the pair was released.
+     */
+    bool
+    release_pair(std::uint32_t c, std::uint32_t k);
+
+    /// f_c = m_c sum f / sum m on every tied copy (the sums per component
+    /// in a cluster that a release split).
     void
     equalize(double *force) const
     {
       for (std::uint32_t c = 0; c + 1 < begin.size(); ++c)
         {
+          if (n_components[c] > 1)
+            {
+              equalize_components(c, force);
+              continue;
+            }
           double fx = 0, fy = 0;
           for (std::uint32_t k = begin[c]; k < begin[c + 1]; ++k)
             {
@@ -73,6 +106,11 @@ namespace fracas::core
     }
 
   private:
+    /// equalize() of a cluster of several components (held clusters, the
+    /// only ones with copies inside S_0, never split).
+    void
+    equalize_components(std::uint32_t c, double *force) const;
+
     void
     record_inside_tie_force(const std::uint32_t c,
                             const double        ax,

@@ -65,6 +65,12 @@ namespace fracas::interfaces
     energy::Ledger *ledger = nullptr;
     /// The ranks' communicator (the tie exchanges forces).
     MPI_Comm communicator = MPI_COMM_SELF;
+    /// For a tie glue: the breakable interfaces it also ties until their
+    /// law releases them (a breakable law that ties until failure); empty
+    /// otherwise.
+    Batch tied_breakable;
+    /// For such a breakable law: the glue's ties, whose pairs it releases.
+    core::NodeTies *ties = nullptr;
   };
 
   /// k = factor * E / h of every interface of the batch [Pa/m] (the penalty
@@ -138,6 +144,17 @@ namespace fracas::interfaces
     /// True if add_forces() reads ForceInput::cell_stress.
     virtual bool
     needs_cell_stress() const
+    {
+      return false;
+    }
+
+    /**
+     * True for a breakable law whose intact interfaces the glue's ties hold
+     * until the law inserts a crack at the peak traction (known after
+     * parse_parameters(); needs a glue that ties).
+     */
+    virtual bool
+    ties_until_failure() const
     {
       return false;
     }

@@ -72,6 +72,9 @@ namespace fracas::interfaces
     const core::NodeTies *
     node_ties() const override;
 
+    void
+    hold_tied_cluster(std::uint32_t c) override;
+
     /// True if the fault's cells must all be on one rank (split nodes).
     bool
     fault_on_one_rank() const;

@@ -96,6 +96,20 @@ namespace fracas::interfaces
       std::declval<double *>()))>> : std::true_type
   {};
 
+  /// Whether a point law ties intact interfaces until they fail,
+  /// law.tied_interface(i, b, jump) (see run_point_loop).
+  template <typename Law, typename = void>
+  struct has_tied_interface : std::false_type
+  {};
+  template <typename Law>
+  struct has_tied_interface<
+    Law,
+    std::void_t<decltype(std::declval<Law &>().tied_interface(
+      std::uint32_t(),
+      std::size_t(),
+      std::declval<const InterfaceJump &>()))>> : std::true_type
+  {};
+
   /// Whether a law reads the frame's last tractions only for the energy
   /// accounts (Law::tractions_only_for_accounting; default false): without
   /// accounting the loop then does not keep them.
@@ -123,7 +137,10 @@ namespace fracas::interfaces
    * is on the law's linear branch T = T0 + k [u] (an intact point that
    * sticks), it applies the interface's forces itself, as one spring k [u]
    * integrated with the points (and its point-wise extras: dashpot, energy),
-   * and returns true; else false, having changed nothing.
+   * and returns true; else false, having changed nothing. Before that, a
+   * law with law.tied_interface(i, b, jump) skips an interface that the
+   * glue's ties hold intact (true: no force here); at its failure it
+   * releases the ties and returns false, and the points take over.
    */
   template <bool energy, typename Law>
   inline void
@@ -152,6 +169,9 @@ namespace fracas::interfaces
         const double        jb[2] = {u[pl + 2 * nodes[3]] - u[m + 2 * nodes[1]],
                                      u[pl + 2 * nodes[3] + 1] -
                                        u[m + 2 * nodes[1] + 1]};
+        if constexpr (has_tied_interface<Law>::value)
+          if (law.tied_interface(i, b, {nodes, nx, ny, ja, jb}))
+            continue;
         if constexpr (has_linear_interface<Law>::value)
           if (law.template linear_interface<energy>(
                 i, b, {nodes, nx, ny, ja, jb}, force + m, force + pl))
