@@ -646,5 +646,8 @@ namespace fracas
           << " bytes/cell\n"
           << "Streamed per step (estimate from the array sizes): "
           << streamed / cells << " bytes/cell\n";
+    for (const auto &[name, value] : interfaces.run_counts())
+      pcout << "Interfaces: " << name << " " << Utilities::MPI::sum(value, comm)
+            << "\n";
   }
 } // namespace fracas

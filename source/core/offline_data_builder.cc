@@ -367,14 +367,15 @@ namespace fracas::core
         }
       return plan;
     }
-    /// The glue edges between two ghost cells, as pairs of node copies
-    /// (and whether each is on S_0).
+    /// The edges of class @p wanted between two ghost cells, as pairs of
+    /// node copies (and whether each is on S_0).
     std::vector<std::uint32_t>
-    ghost_glue_pairs(const std::vector<CellIterator>             &ordered,
-                     const Cells                                 &cells,
-                     const std::map<CellIterator, std::uint32_t> &index,
-                     const InterfaceClassifier                   &classify,
-                     std::vector<std::uint8_t>                   &on_surface)
+    ghost_pairs(const std::vector<CellIterator>             &ordered,
+                const Cells                                 &cells,
+                const std::map<CellIterator, std::uint32_t> &index,
+                const InterfaceClassifier                   &classify,
+                const InterfaceClass                         wanted,
+                std::vector<std::uint8_t>                   &on_surface)
     {
       std::vector<std::uint32_t> pairs;
       for (std::uint32_t g = cells.n_owned; g < cells.n_total(); ++g)
@@ -390,7 +391,7 @@ namespace fracas::core
             const auto face     = cell->face(f);
             const bool on_fault = face->manifold_id() == mesh::face_tag::fault;
             if (classify(on_fault, face->center()[0], face->center()[1]) !=
-                InterfaceClass::glue)
+                wanted)
               continue;
             for (unsigned int end = 0; end < 2; ++end)
               {
@@ -441,8 +442,21 @@ namespace fracas::core
     data.ghosts =
       make_ghost_plan(ordered, data.cells, vertex_ghosts, at_vertex);
     if (vertex_ghosts)
-      data.ghost_glue_pairs = ghost_glue_pairs(
-        ordered, data.cells, index, classify, data.ghost_glue_pair_on_surface);
+      {
+        data.ghost_glue_pairs = ghost_pairs(ordered,
+                                            data.cells,
+                                            index,
+                                            classify,
+                                            InterfaceClass::glue,
+                                            data.ghost_glue_pair_on_surface);
+        std::vector<std::uint8_t> unused;
+        data.ghost_breakable_pairs = ghost_pairs(ordered,
+                                                 data.cells,
+                                                 index,
+                                                 classify,
+                                                 InterfaceClass::breakable,
+                                                 unused);
+      }
     return data;
   }
 

@@ -212,10 +212,11 @@ namespace fracas::interfaces
           setup.initial_stress = &initial_stress;
           setup.dashpot_fraction =
             c == core::InterfaceClass::fault ? 0.0 : dashpot_fraction;
-          setup.batch        = {offline.interfaces.begin[k],
-                                offline.interfaces.begin[k + 1]};
-          setup.ledger       = ledger;
-          setup.communicator = communicator;
+          setup.batch          = {offline.interfaces.begin[k],
+                                  offline.interfaces.begin[k + 1]};
+          setup.ledger         = ledger;
+          setup.communicator   = communicator;
+          setup.ties_breakable = tie_breakable;
           if (tie_breakable && c == core::InterfaceClass::glue)
             setup.tied_breakable = {
               offline.interfaces
@@ -282,6 +283,18 @@ namespace fracas::interfaces
   {
     const auto &glue = laws[unsigned(core::InterfaceClass::glue)];
     return glue ? glue->node_ties() : nullptr;
+  }
+
+  std::map<std::string, double>
+  InterfaceSystem::run_counts() const
+  {
+    std::map<std::string, double> all;
+    for (unsigned int k = 0; k < laws.size(); ++k)
+      if (laws[k])
+        for (const auto &[name, value] : laws[k]->run_counts())
+          all[law_name(static_cast<core::InterfaceClass>(k)) + ": " + name] +=
+            value;
+    return all;
   }
 
   void

@@ -61,6 +61,10 @@ namespace fracas::interfaces
           pairs.emplace_back(m + n[0], p + n[2]);
           pairs.emplace_back(m + n[1], p + n[3]);
         }
+      if (s.ties_breakable)
+        for (std::size_t k = 0; k + 1 < d.ghost_breakable_pairs.size(); k += 2)
+          pairs.emplace_back(d.ghost_breakable_pairs[k],
+                             d.ghost_breakable_pairs[k + 1]);
       // The glue edges between two ghosts (vertex ghosts, several ranks).
       for (std::size_t k = 0; k + 1 < d.ghost_glue_pairs.size(); k += 2)
         pairs.emplace_back(d.ghost_glue_pairs[k], d.ghost_glue_pairs[k + 1]);

@@ -23,10 +23,11 @@ fracas_test(checkpoint/tie-restart-same-bytes ${RESTART} --work restart-tie --in
   --set "Mesh/Rectangle/Fault element size=200" --set "Output/Interval=0.5"
   --set "Postprocessors/List of postprocessors=energy, fault, stations, visualization"
   --set "Interfaces/Glue law=tie")
-# The extrinsic insertion (its released ties rebuilt from the failed edges
-# at the restart), on one rank.
+# The extrinsic insertion (its released ties rebuilt at the restart from
+# the failed edges and, between ghosts, from the released-edge flags), on 2
+# ranks.
 fracas_test(checkpoint/extrinsic-restart-same-bytes ${RESTART} --work restart-extrinsic --interval 0.07
-  --stop-set "Time/End time=0.11" --min-files 10 -- ${FRACAS} ${FRAGMENTS}
+  --stop-set "Time/End time=0.11" --min-files 10 -- ${MPI2} ${FRACAS} ${FRAGMENTS}
   --set "Postprocessors/List of postprocessors=energy, energy budget, fractures, fracture statistics, visualization"
   --set "Postprocessors/fracture statistics/Profile positions=100, 200"
   --set "Postprocessors/fracture statistics/Profile half-width=50"
@@ -39,4 +40,5 @@ fracas_test(checkpoint/refused-restarts ${RESTART} --work restart-refused --refu
   --stop-set "Time/End time=4" --changed "Interfaces/slip weakening/Dynamic friction=0.5"
   --other-mesh "Mesh/Rectangle/Fault element size=250" -- ${RESTART_TPV3})
 set_tests_properties(checkpoint/tpv3-restart-same-bytes checkpoint/damage-restart-same-bytes
-  checkpoint/sigterm-restart-same-bytes checkpoint/refused-restarts PROPERTIES PROCESSORS 2)
+  checkpoint/sigterm-restart-same-bytes checkpoint/refused-restarts checkpoint/extrinsic-restart-same-bytes
+  PROPERTIES PROCESSORS 2)

@@ -18,6 +18,12 @@ fracas_run(damage/mode-one-plate-extrinsic-run output-mode-one-extrinsic ${FRACA
   ${EXTRINSIC} --output output-mode-one-extrinsic)
 fracas_check(damage/mode-one-plate-extrinsic damage/mode-one-plate-extrinsic-run ${CHECK} damage-plate
   --plate-mode one --fracture-energy 1e4 --extrinsic output-mode-one-extrinsic)
+# On 2 ranks (the released edges shared with the ranks that ghost them).
+fracas_run(damage/mode-one-plate-extrinsic-2-ranks-run output-mode-one-extrinsic-2 ${MPI2} ${FRACAS}
+  ${DAMAGE}/mode-one-plate.prm ${EXTRINSIC} --output output-mode-one-extrinsic-2)
+set_tests_properties(damage/mode-one-plate-extrinsic-2-ranks-run PROPERTIES PROCESSORS 2)
+fracas_check(damage/mode-one-plate-extrinsic-2-ranks damage/mode-one-plate-extrinsic-2-ranks-run ${CHECK}
+  damage-plate --plate-mode one --fracture-energy 1e4 --extrinsic output-mode-one-extrinsic-2)
 # ... and the check can fail: the intrinsic plate's loading energy.
 fracas_must_fail(damage/mode-one-plate-intrinsic-has-loading-energy damage/mode-one-plate-run
   "no loading energy" ${CHECK} damage-plate --plate-mode one --fracture-energy 1e4 --extrinsic output-mode-one)

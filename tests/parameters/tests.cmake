@@ -81,16 +81,10 @@ bad_input(scene-constant-defined-twice "Initial stress/depth: the constant .R0' 
   --validate ${PROJECT_SOURCE_DIR}/prm/case-study/z2km-S1.0-damage.prm --set "Scene/Constants=R0=5")
 bad_input(scene-constant-malformed "Scene/Constants: <X1> is not .name = value'"
   --validate ${SMALL} --set "Scene/Constants=X1")
-# The extrinsic insertion ties intact edges: it needs the tie glue, and runs
-# on one rank for now.
+# The extrinsic insertion ties intact edges: it needs the tie glue.
 bad_input(extrinsic-needs-the-tie "Insertion = extrinsic ties the intact breakable edges: it needs Interfaces/Glue law = tie"
   ${PROJECT_SOURCE_DIR}/tests/damage/mode-one-plate.prm --set "Interfaces/cohesive/Insertion=extrinsic"
   --set "Time/End time=0")
-fracas_test(parameters/extrinsic-on-one-rank ${CHECK} expect-error --pattern
-  "Interfaces/cohesive/Insertion = extrinsic runs on one rank only" -- ${MPI2} ${FRACAS}
-  ${PROJECT_SOURCE_DIR}/tests/damage/mode-one-plate.prm --set "Interfaces/cohesive/Insertion=extrinsic"
-  --set "Interfaces/Glue law=tie" --set "Time/End time=0")
-set_tests_properties(parameters/extrinsic-on-one-rank PROPERTIES PROCESSORS 2)
 # Springs too soft for the compliance correction (factor 0.5: their
 # compliance exceeds the cells'): refused at set-up, naming the key.
 bad_input(correction-of-too-soft-springs "Interfaces/Correct spring compliance: the springs on the edges of a cell"

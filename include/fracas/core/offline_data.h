@@ -175,6 +175,10 @@ namespace fracas::core
     std::vector<std::uint32_t> ghost_glue_pairs;
     /// Per pair of ghost_glue_pairs: 1 if its edge is on S_0.
     std::vector<std::uint8_t> ghost_glue_pair_on_surface;
+    /// The breakable edges between two ghosts, likewise (vertex ghosts; a
+    /// breakable law that ties until failure releases them as their owners
+    /// do).
+    std::vector<std::uint32_t> ghost_breakable_pairs;
     /// Per class, the points of its point law (empty for the glue).
     std::array<PointGeometry, n_interface_classes> points;
 

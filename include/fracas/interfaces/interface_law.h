@@ -69,6 +69,8 @@ namespace fracas::interfaces
     /// law releases them (a breakable law that ties until failure); empty
     /// otherwise.
     Batch tied_breakable;
+    /// Whether that is so (tied_breakable may be empty on a rank).
+    bool ties_breakable = false;
     /// For such a breakable law: the glue's ties, whose pairs it releases.
     core::NodeTies *ties = nullptr;
   };
@@ -139,6 +141,14 @@ namespace fracas::interfaces
     needs_vertex_ghosts() const
     {
       return false;
+    }
+
+    /// Counts the law reports at the end of a run, by name (the same names
+    /// on every rank: the time loop sums them over the ranks).
+    virtual std::map<std::string, double>
+    run_counts() const
+    {
+      return {};
     }
 
     /// True if add_forces() reads ForceInput::cell_stress.

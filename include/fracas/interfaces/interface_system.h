@@ -75,6 +75,10 @@ namespace fracas::interfaces
     void
     hold_tied_cluster(std::uint32_t c) override;
 
+    /// Every law's run_counts(), named "law: count".
+    std::map<std::string, double>
+    run_counts() const;
+
     /// True if the fault's cells must all be on one rank (split nodes).
     bool
     fault_on_one_rank() const;
