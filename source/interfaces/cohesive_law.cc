@@ -318,16 +318,8 @@ namespace fracas::interfaces
     {
       if (!extrinsic || !tied[b])
         return false;
-      const core::Interfaces &in = setup.data->interfaces;
-      const double *sm = cell_stress + 3 * std::size_t(in.cell_minus[i]),
-                   *sp = cell_stress + 3 * std::size_t(in.cell_plus[i]);
-      const double nx = jump.nx, ny = jump.ny;
-      const double sxx = 0.5 * (sm[0] + sp[0]), syy = 0.5 * (sm[1] + sp[1]),
-                   sxy = 0.5 * (sm[2] + sp[2]);
-      const double tx = sxx * nx + sxy * ny, ty = sxy * nx + syy * ny;
-      // The change of traction on the minus side, normal and along
-      // t = (n_y, -n_x).
-      const double       dn = tx * nx + ty * ny, ds = tx * ny - ty * nx;
+      double dn, ds;
+      mean_traction_change(i, jump.nx, jump.ny, dn, ds);
       const unsigned int nq    = points->n_per_interface;
       bool               fails = false;
       for (unsigned int q = 0; q < nq; ++q)
@@ -777,13 +769,29 @@ namespace fracas::interfaces
     {
       const core::Interfaces &in = setup.data->interfaces;
       const std::uint32_t     i  = setup.batch.begin + std::uint32_t(b);
+      double                  dn, ds;
+      mean_traction_change(i, in.normal[2 * i], in.normal[2 * i + 1], dn, ds);
+      release(b, dn, ds);
+    }
+
+    /// The change of traction on the minus side of interface i (normal n)
+    /// from the mean of its two cells' stresses: normal @p dn and along
+    /// t = (n_y, -n_x) @p ds [Pa].
+    void
+    mean_traction_change(const std::uint32_t i,
+                         const double        nx,
+                         const double        ny,
+                         double             &dn,
+                         double             &ds) const
+    {
+      const core::Interfaces &in = setup.data->interfaces;
       const double *sm = cell_stress + 3 * std::size_t(in.cell_minus[i]),
                    *sp = cell_stress + 3 * std::size_t(in.cell_plus[i]);
-      const double nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
       const double sxx = 0.5 * (sm[0] + sp[0]), syy = 0.5 * (sm[1] + sp[1]),
                    sxy = 0.5 * (sm[2] + sp[2]);
       const double tx = sxx * nx + sxy * ny, ty = sxy * nx + syy * ny;
-      release(b, tx * nx + ty * ny, tx * ny - ty * nx);
+      dn = tx * nx + ty * ny;
+      ds = tx * ny - ty * nx;
     }
 
     /// Releases the ties of the edges between two ghosts that a ghost's
