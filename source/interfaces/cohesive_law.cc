@@ -189,9 +189,10 @@ namespace fracas::interfaces
         1 + (uniform_stress ? 0 : 2 * 8) + (dashpot_on ? 4 * 8 : 0);
       if (extrinsic)
         // A tied interface: cells, normal, both cells' stresses, its flag,
-        // the points' initial tractions.
+        // the points' initial tractions unless uniform.
         return std::size_t(setup.batch.size()) * (8 + 2 * 8 + 6 * 8 + 1) +
-               points->n() * 2 * 8;
+               (uniform_stress && per_point.size() == 1 ? 0 :
+                                                          points->n() * 2 * 8);
       return std::size_t(setup.batch.size()) * (8 + 4 + 2 * 8 + 8 + 8) +
              points->n() * per_point;
     }
@@ -312,23 +313,32 @@ namespace fracas::interfaces
      * lets the points take over from this step on.
      */
     bool
-    tied_interface(const std::uint32_t  i,
-                   const std::size_t    b,
-                   const InterfaceJump &jump)
+    tied_interface(const std::uint32_t i,
+                   const std::size_t   b,
+                   const double        nx,
+                   const double        ny)
     {
       if (!extrinsic || !tied[b])
         return false;
       double dn, ds;
-      mean_traction_change(i, jump.nx, jump.ny, dn, ds);
+      mean_traction_change(i, nx, ny, dn, ds);
       const unsigned int nq    = points->n_per_interface;
       bool               fails = false;
-      for (unsigned int q = 0; q < nq; ++q)
+      if (uniform_stress && per_point.size() == 1)
         {
-          const std::size_t p = b * nq + q;
-          fails               = fails || beyond_intact_strength(p,
-                                                  frame.sigma_n0[p] + dn,
-                                                  frame.tau0[p] + ds);
+          // (Every point of the edge sees the same tractions.)
+          double sigma_n0, tau0;
+          initial_tractions(nx, ny, sigma_n0, tau0);
+          fails = beyond_intact_strength(b * nq, sigma_n0 + dn, tau0 + ds);
         }
+      else
+        for (unsigned int q = 0; q < nq; ++q)
+          {
+            const std::size_t p = b * nq + q;
+            fails               = fails || beyond_intact_strength(p,
+                                                    frame.sigma_n0[p] + dn,
+                                                    frame.tau0[p] + ds);
+          }
       if (!fails)
         return true;
       release(b, dn, ds);

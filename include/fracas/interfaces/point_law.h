@@ -104,10 +104,10 @@ namespace fracas::interfaces
   template <typename Law>
   struct has_tied_interface<
     Law,
-    std::void_t<decltype(std::declval<Law &>().tied_interface(
-      std::uint32_t(),
-      std::size_t(),
-      std::declval<const InterfaceJump &>()))>> : std::true_type
+    std::void_t<
+      decltype(std::declval<Law &>()
+                 .tied_interface(std::uint32_t(), std::size_t(), 0.0, 0.0))>>
+    : std::true_type
   {};
 
   /// Whether a law reads the frame's last tractions only for the energy
@@ -138,7 +138,7 @@ namespace fracas::interfaces
    * sticks), it applies the interface's forces itself, as one spring k [u]
    * integrated with the points (and its point-wise extras: dashpot, energy),
    * and returns true; else false, having changed nothing. Before that, a
-   * law with law.tied_interface(i, b, jump) skips an interface that the
+   * law with law.tied_interface(i, b, nx, ny) skips an interface that the
    * glue's ties hold intact (true: no force here); at its failure it
    * releases the ties and returns false, and the points take over.
    */
@@ -162,16 +162,17 @@ namespace fracas::interfaces
                           pl      = 6 * std::size_t(in.cell_plus[i]);
         const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
         const double        nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
-        const double        tx = ny, ty = -nx;
-        const double        ja[2] = {u[pl + 2 * nodes[2]] - u[m + 2 * nodes[0]],
-                                     u[pl + 2 * nodes[2] + 1] -
-                                       u[m + 2 * nodes[0] + 1]};
-        const double        jb[2] = {u[pl + 2 * nodes[3]] - u[m + 2 * nodes[1]],
-                                     u[pl + 2 * nodes[3] + 1] -
-                                       u[m + 2 * nodes[1] + 1]};
+        // (A tied interface reads no displacement.)
         if constexpr (has_tied_interface<Law>::value)
-          if (law.tied_interface(i, b, {nodes, nx, ny, ja, jb}))
+          if (law.tied_interface(i, b, nx, ny))
             continue;
+        const double tx = ny, ty = -nx;
+        const double ja[2] = {u[pl + 2 * nodes[2]] - u[m + 2 * nodes[0]],
+                              u[pl + 2 * nodes[2] + 1] -
+                                u[m + 2 * nodes[0] + 1]};
+        const double jb[2] = {u[pl + 2 * nodes[3]] - u[m + 2 * nodes[1]],
+                              u[pl + 2 * nodes[3] + 1] -
+                                u[m + 2 * nodes[1] + 1]};
         if constexpr (has_linear_interface<Law>::value)
           if (law.template linear_interface<energy>(
                 i, b, {nodes, nx, ny, ja, jb}, force + m, force + pl))
