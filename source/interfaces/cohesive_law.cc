@@ -185,7 +185,7 @@ namespace fracas::interfaces
       // initial tractions unless the stress is uniform, the dashpot's last jump
       // (read and written) if it acts. (A point off the shortcut also streams
       // its state and the frame's tractions.)
-      const std::size_t per_point =
+      const std::size_t point_bytes =
         1 + (uniform_stress ? 0 : 2 * 8) + (dashpot_on ? 4 * 8 : 0);
       if (extrinsic)
         // A tied interface: cells, normal, both cells' stresses, its flag,
@@ -194,7 +194,7 @@ namespace fracas::interfaces
                (uniform_stress && per_point.size() == 1 ? 0 :
                                                           points->n() * 2 * 8);
       return std::size_t(setup.batch.size()) * (8 + 4 + 2 * 8 + 8 + 8) +
-             points->n() * per_point;
+             points->n() * point_bytes;
     }
 
     // The point-law contract (see PointLaw).
