@@ -123,6 +123,23 @@ fracas_run(damage/band-limited-run output-band-limited ${MPI2} ${FRACAS} ${LOW_R
   --set "Interfaces/Breakable region=abs(y) < 1*R0 & abs(x) < 28*R0"
   --output output-band-limited)
 set_tests_properties(damage/band-limited-run PROPERTIES PROCESSORS 2)
+# The extrinsic insertion's population does not depend on the failed edges'
+# factor: 10 and 30 (no dashpot; ~2 and ~1 min on 2 ranks) within the
+# mesh-dependency criteria and with fracture lengths within 15 % (measured
+# 3.10e5 / 2.98e5 m, widths 1.149 / 1.089 R_0, tensile 0.538 / 0.464). The
+# intrinsic law's factors 30 and 100 pass the other criteria but not this
+# one (7443 / 15970 fractures, benchmarks/step-options).
+set(EXTRINSIC_LOW ${MPI2} ${FRACAS} ${LOW_RESOLUTION} --set "Damping/Viscous fraction=0"
+  --set "Interfaces/Dashpot fraction=0" --set "Interfaces/cohesive/Damage delay=0.005*R0/cs" ${EXTRINSIC}
+  --set "Postprocessors/List of postprocessors=fault, fractures, fracture statistics")
+foreach(factor 10 30)
+  fracas_run(damage/extrinsic-factor-${factor}-run output-extrinsic-${factor} ${EXTRINSIC_LOW}
+    --set "Interfaces/cohesive/Elastic loading factor=${factor}" --output output-extrinsic-${factor})
+  set_tests_properties(damage/extrinsic-factor-${factor}-run PROPERTIES PROCESSORS 2 LABELS long)
+endforeach()
+fracas_check(damage/extrinsic-factor-independence "damage/extrinsic-factor-10-run;damage/extrinsic-factor-30-run"
+  ${MESH_DEPENDENCY} --length-rtol 0.15 --band 4775.2 --band-margin 119.4 output-extrinsic-10 output-extrinsic-30)
+set_tests_properties(damage/extrinsic-factor-independence PROPERTIES LABELS long)
 fracas_must_fail(damage/mesh-dependency-fails-at-band-edge damage/band-limited-run "columns end within .* of the breakable band's edge"
   ${MESH_DEPENDENCY} --along 3:12 --band 1193.8 --band-margin 119.4 output-band-limited output-band-limited)
 

@@ -33,7 +33,8 @@ Subcommands (the command to test follows `--`):
                                            fractures mostly on the extensional
                                            side, none in the high-cohesion twin,
                                            the damage run slower over A-B R_0
-  mesh-dependency --rtol R --atol D --r0 R0 [--along A:B] [--band W --band-margin M --max-at-edge F] DIR_A DIR_B
+  mesh-dependency --rtol R --atol D --r0 R0 [--along A:B] [--band W --band-margin M --max-at-edge F]
+                  [--length-rtol L] DIR_A DIR_B
                                            two meshes of one damage case agree
                                            (the along-fault width over A-B R_0,
                                            at most F of its columns at the band)
@@ -508,6 +509,12 @@ def mesh_dependency(args):
     for column in ("fracture_fraction_tensile", "fracture_fraction_shear", "fracture_fraction_mixed"):
         x, y = float(a[column]), float(b[column])
         check(abs(x - y) <= 0.1, f"{column}: {x:.3f} and {y:.3f} within 0.1")
+    if args.length_rtol is not None:
+        # The population's size (a mesh change moves it with the cell size;
+        # a numerical knob should not move it).
+        x, y = float(a["fracture_length"]), float(b["fracture_length"])
+        check(min(x, y) > 0 and abs(x - y) <= args.length_rtol * max(x, y),
+              f"fracture lengths {x:.4g} and {y:.4g} m within {100 * args.length_rtol:g} %")
     x, y = float(a["fracture_extensional_share"]), float(b["fracture_extensional_share"])
     check(x > 0 and abs(x - y) <= args.rtol * max(x, y),
           f"fracture_extensional_share: {x:.4g} and {y:.4g} within {100 * args.rtol:g} %")
@@ -797,6 +804,8 @@ def main():
     parser.add_argument("--band-margin", type=float, default=0.0, help="[m]")
     parser.add_argument("--along", default="5:20", help="along-fault window A:B [R_0]")
     parser.add_argument("--max-at-edge", type=float, default=0.15)
+    parser.add_argument("--length-rtol", type=float, default=None,
+                        help="mesh-dependency: also the fracture lengths within this fraction")
     parser.add_argument("--r0", type=float)
     parser.add_argument("--cs", type=float)
     parser.add_argument("--fracture-energy", type=float)
