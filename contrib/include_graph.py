@@ -35,7 +35,7 @@ FLOORS = [
     ("plugin contracts and their building blocks", [
         "interfaces/interface_law.h", "interfaces/springs.h",
         "interfaces/glue_dashpot.h", "interfaces/kernel_law.h",
-        "interfaces/point_law.h", "interfaces/nucleation.h",
+        "interfaces/point_law.h", "interfaces/nucleation.h", "interfaces/tie_release.h",
         "initial_stress/*",
         "postprocess/postprocessor.h", "postprocess/view.h",
         "postprocess/fractures.h"]),

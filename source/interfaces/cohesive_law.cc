@@ -6,9 +6,8 @@
 
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
-#include <fracas/core/ghost_exchange.h>
-#include <fracas/core/node_ties.h>
 #include <fracas/interfaces/point_law.h>
+#include <fracas/interfaces/tie_release.h>
 #include <fracas/laws/cohesive_point.h>
 
 #include <algorithm>
@@ -16,7 +15,6 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
-#include <tuple>
 #include <utility>
 
 namespace fracas::interfaces
@@ -131,8 +129,9 @@ namespace fracas::interfaces
     {
       cell_stress = input.cell_stress;
       PointLaw::add_forces(input, force);
-      if (flag_exchange)
-        share_releases();
+      if (extrinsic && tie_release.shares())
+        for (const std::size_t b : tie_release.share())
+          release_with_current_stress(b);
     }
 
     /// Extrinsic: the interfaces inserted (each counted by one rank) and
@@ -142,13 +141,9 @@ namespace fracas::interfaces
     {
       if (!extrinsic)
         return {};
-      double                  inserted = 0;
-      const core::Interfaces &in       = setup.data->interfaces;
-      for (std::size_t b = 0; b < tied.size(); ++b)
-        inserted += !tied[b] && (in.owned[setup.batch.begin + b] & 1);
-      return {{"extrinsic insertions", inserted},
+      return {{"extrinsic insertions", tie_release.released_here()},
               {"insertions taken late from another rank",
-               double(late_insertions)}};
+               double(tie_release.late())}};
     }
 
     /// A tied edge has no spring compliance.
@@ -256,18 +251,9 @@ namespace fracas::interfaces
              {"offset", &offset}})
         archive.io_fixed(name, *values);
       archive.io_fixed("quiet", quiet);
-      archive.io_fixed("tied", tied);
-      archive.io_fixed("released_edges", released_edges);
-      // (A restored run releases the ties of its failed edges again, and
-      // those of the edges between ghosts that their owners released.)
+      // (A restored run releases the same ties again.)
       if (extrinsic)
-        {
-          for (std::size_t b = 0; b < tied.size(); ++b)
-            if (!tied[b])
-              release_ties(b);
-          if (flag_exchange)
-            release_ghost_edges();
-        }
+        tie_release.serialize(archive);
       for (std::size_t p = 0; p < pristine.size(); ++p)
         update_pristine(p);
     }
@@ -318,7 +304,7 @@ namespace fracas::interfaces
                    const double        nx,
                    const double        ny)
     {
-      if (!extrinsic || !tied[b])
+      if (!extrinsic || !tie_release.tied(b))
         return false;
       double dn, ds;
       mean_traction_change(i, nx, ny, dn, ds);
@@ -651,8 +637,6 @@ namespace fracas::interfaces
     void
     release(const std::size_t b, const double dn, const double ds)
     {
-      tied[b] = 0;
-      mark_released(b);
       const double       k  = stiffness[b];
       const unsigned int nq = points->n_per_interface;
       for (unsigned int q = 0; q < nq; ++q)
@@ -670,107 +654,7 @@ namespace fracas::interfaces
                 (1 - std::sqrt(1 - r)) * 2 * c.tensile_strength / k;
             }
         }
-      release_ties(b);
-    }
-
-    /// Releases the ties of interface b's two ends (those the fault, an
-    /// absorbing boundary or S_0 holds stay).
-    void
-    release_ties(const std::size_t b)
-    {
-      if (tie_slot.empty())
-        index_tie_slots();
-      for (unsigned int e = 0; e < 2; ++e)
-        if (const auto [c, k] = tie_slot[2 * b + e]; c >= 0)
-          setup.ties->release_pair(std::uint32_t(c), std::uint32_t(k));
-    }
-
-    /**
-     * Per end of each interface, its cluster and pair in the glue's ties
-     * (-1: a split-node fault took its cluster). Built at the first release,
-     * after the fault took the clusters at its vertices. (The integrator
-     * holds the clusters of the absorbing boundary's dashpots, solved per
-     * cluster.)
-     */
-    void
-    index_tie_slots()
-    {
-      core::NodeTies         &ties = *setup.ties;
-      const core::Interfaces &in   = setup.data->interfaces;
-      const auto              cluster =
-        ties.cluster_of_nodes(3 * std::size_t(setup.data->cells.n_total()));
-      // The clusters of S_0's vertices (inside and outside copies) too: the
-      // budget's work through S_0 takes their tie force whole.
-      if (!ties.inside.empty())
-        for (std::uint32_t c = 0; c < ties.n_clusters(); ++c)
-          for (std::uint32_t k = ties.begin[c] + 1; k < ties.begin[c + 1]; ++k)
-            if (ties.inside[k] != ties.inside[ties.begin[c]])
-              ties.held[c] = 1;
-      if (flag_exchange)
-        index_ghost_edges(cluster);
-      tie_slot.assign(2 * std::size_t(setup.batch.size()), {-1, -1});
-      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
-        for (unsigned int e = 0; e < 2; ++e)
-          {
-            const std::uint8_t *n  = &in.nodes[4 * std::size_t(i)];
-            const std::uint32_t a  = 3 * in.cell_minus[i] + n[e],
-                                pl = 3 * in.cell_plus[i] + n[2 + e];
-            const std::int64_t c   = cluster[a];
-            if (c < 0)
-              continue;
-            const std::int64_t k = ties.find_pair(std::uint32_t(c), a, pl);
-            if (k < 0)
-              throw std::logic_error("A tied breakable edge without its pair.");
-            tie_slot[2 * std::size_t(i - setup.batch.begin) + e] = {c, k};
-          }
-    }
-
-    /// Bit of the edge with local nodes a, b of a cell: 1 << (the third
-    /// node).
-    static unsigned int
-    edge_bit(const unsigned int a, const unsigned int b)
-    {
-      return 1u << (3 - a - b);
-    }
-
-    /// Flags interface b's edge as released in both its cells
-    /// (released_edges, which the owners send to the ranks that ghost
-    /// them).
-    void
-    mark_released(const std::size_t b)
-    {
-      if (released_edges.empty())
-        return;
-      const core::Interfaces &in = setup.data->interfaces;
-      const std::uint32_t     i  = setup.batch.begin + std::uint32_t(b);
-      const std::uint8_t     *n  = &in.nodes[4 * std::size_t(i)];
-      for (const auto &[cell, bit] :
-           {std::pair{in.cell_minus[i], edge_bit(n[0], n[1])},
-            std::pair{in.cell_plus[i], edge_bit(n[2], n[3])}})
-        released_edges[cell] = double(unsigned(released_edges[cell]) | bit);
-    }
-
-    /**
-     * Several ranks: the owners' released edges to the ranks that ghost
-     * their cells, after this step's insertions and before the ties act.
-     * An edge between two ghosts is released as its owner released it; an
-     * edge between an owned cell and a ghost, which both ranks evaluate
-     * alike, is released here if the other rank did and this one did not
-     * (a late insertion, counted: its points' forces start a step late).
-     */
-    void
-    share_releases()
-    {
-      flag_exchange->exchange(released_edges.data());
-      if (tie_slot.empty())
-        index_tie_slots();
-      for (const auto &[b, ghost, bit] : ghost_side)
-        if (tied[b] && (unsigned(released_edges[ghost]) & bit))
-          {
-            late_insertions += 1;
-            release_with_current_stress(b);
-          }
-      release_ghost_edges();
+      tie_release.release(b);
     }
 
     /// The insertion of interface b with this step's mean cell stress.
@@ -804,91 +688,18 @@ namespace fracas::interfaces
       ds = tx * ny - ty * nx;
     }
 
-    /// Releases the ties of the edges between two ghosts that a ghost's
-    /// owner released.
-    void
-    release_ghost_edges()
-    {
-      if (tie_slot.empty())
-        index_tie_slots();
-      for (GhostEdge &e : ghost_edges)
-        if (!e.released && ((unsigned(released_edges[e.cell[0]]) & e.bit[0]) ||
-                            (unsigned(released_edges[e.cell[1]]) & e.bit[1])))
-          {
-            e.released = true;
-            for (const auto &[c, k] : e.slot)
-              if (c >= 0)
-                setup.ties->release_pair(std::uint32_t(c), std::uint32_t(k));
-          }
-    }
-
-    /**
-     * Several ranks: the breakable edges between two ghosts (their clusters'
-     * pairs) and the batch's interfaces with a ghost cell, for
-     * share_releases().
-     */
-    void
-    index_ghost_edges(const std::vector<std::int64_t> &cluster)
-    {
-      const core::NodeTies &ties  = *setup.ties;
-      const auto           &pairs = setup.data->ghost_breakable_pairs;
-      ghost_edges.clear();
-      for (std::size_t k = 0; k + 3 < pairs.size(); k += 4)
-        {
-          GhostEdge e;
-          for (unsigned int side = 0; side < 2; ++side)
-            {
-              e.cell[side] = pairs[k + side] / 3;
-              e.bit[side] =
-                edge_bit(pairs[k + side] % 3, pairs[k + 2 + side] % 3);
-            }
-          for (unsigned int end = 0; end < 2; ++end)
-            {
-              const std::uint32_t a = pairs[k + 2 * end],
-                                  b = pairs[k + 2 * end + 1];
-              const std::int64_t c  = cluster[a];
-              e.slot[end]           = {c,
-                             c < 0 ? -1 :
-                                               ties.find_pair(std::uint32_t(c), a, b)};
-            }
-          ghost_edges.push_back(e);
-        }
-      const core::Interfaces &in      = setup.data->interfaces;
-      const std::uint32_t     n_owned = setup.data->cells.n_owned;
-      ghost_side.clear();
-      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
-        {
-          const std::uint8_t *n = &in.nodes[4 * std::size_t(i)];
-          if (in.cell_minus[i] >= n_owned)
-            ghost_side.emplace_back(i - setup.batch.begin,
-                                    in.cell_minus[i],
-                                    edge_bit(n[0], n[1]));
-          if (in.cell_plus[i] >= n_owned)
-            ghost_side.emplace_back(i - setup.batch.begin,
-                                    in.cell_plus[i],
-                                    edge_bit(n[2], n[3]));
-        }
-    }
-
-    /// Extrinsic: every interface tied; on several ranks the released
-    /// edges are shared with the ranks that ghost their cells.
+    /// Extrinsic: every interface tied (the glue's ties, released by
+    /// TieRelease).
     void
     initialize_extrinsic()
     {
-      tied.assign(extrinsic ? setup.batch.size() : 0, 1);
       offset.assign(extrinsic ? 2 * points->n() : 0, 0.0);
-      if (!extrinsic)
-        return;
-      if (!setup.ties)
-        throw std::logic_error("Extrinsic insertion without the glue's ties.");
-      if (setup.data->cells.n_ghost > 0)
-        {
-          released_edges.assign(setup.data->cells.n_total(), 0.0);
-          flag_exchange =
-            std::make_unique<core::GhostExchange>(setup.data->ghosts,
-                                                  setup.communicator,
-                                                  1);
-        }
+      if (extrinsic)
+        tie_release.initialize(*setup.data,
+                               setup.batch.begin,
+                               setup.batch.end,
+                               setup.ties,
+                               setup.communicator);
     }
 
     /**
@@ -1070,28 +881,10 @@ namespace fracas::interfaces
     // it, per point the jump (opening, slip) at which its springs gave the
     // traction at the insertion, per interface end its cluster and pair in
     // the ties; the cells' stresses of this step.
-    bool                                               extrinsic = false;
-    std::vector<std::uint8_t>                          tied;
-    std::vector<double>                                offset;
-    std::vector<std::pair<std::int64_t, std::int64_t>> tie_slot;
-    const double                                      *cell_stress = nullptr;
-    // Several ranks: per cell the bits of its released edges (1 << the
-    // node opposite), their exchange, the breakable edges between two
-    // ghosts, the batch's interfaces with a ghost cell (interface, ghost,
-    // bit), and the insertions this rank took from another.
-    struct GhostEdge
-    {
-      std::uint32_t                                        cell[2];
-      unsigned int                                         bit[2];
-      std::array<std::pair<std::int64_t, std::int64_t>, 2> slot;
-      bool                                                 released = false;
-    };
-    std::vector<double>                  released_edges;
-    std::unique_ptr<core::GhostExchange> flag_exchange;
-    std::vector<GhostEdge>               ghost_edges;
-    std::vector<std::tuple<std::size_t, std::uint32_t, unsigned int>>
-                  ghost_side;
-    std::uint64_t late_insertions = 0;
+    bool                extrinsic = false;
+    std::vector<double> offset;
+    const double       *cell_stress = nullptr;
+    TieRelease          tie_release;
     // The initial stress, if uniform and used by linear_interface().
     bool                             uniform_stress = false;
     core::InitialStressField::Tensor uniform_sigma0 = {{0, 0, 0}};
