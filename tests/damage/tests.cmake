@@ -127,8 +127,10 @@ set_tests_properties(damage/band-limited-run PROPERTIES PROCESSORS 2)
 # factor: 10 and 30 (no dashpot; ~2 and ~1 min on 2 ranks) within the
 # mesh-dependency criteria and with fracture lengths within 15 % (measured
 # 3.10e5 / 2.98e5 m, widths 1.149 / 1.089 R_0, tensile 0.538 / 0.464). The
-# intrinsic law's factors 30 and 100 pass the other criteria but not this
-# one (7443 / 15970 fractures, benchmarks/step-options).
+# intrinsic law at factors 30 and 100 (the same scene and glue, by hand)
+# fails it: fracture lengths 9.34e5 / 1.67e6 m, more than half the columns
+# at the band's edge, orientations 0.19 apart
+# (benchmarks/step-options/results/extrinsic.txt).
 set(EXTRINSIC_LOW ${MPI2} ${FRACAS} ${LOW_RESOLUTION} --set "Damping/Viscous fraction=0"
   --set "Interfaces/Dashpot fraction=0" --set "Interfaces/cohesive/Damage delay=0.005*R0/cs" ${EXTRINSIC}
   --set "Postprocessors/List of postprocessors=fault, fractures, fracture statistics")
