@@ -5,6 +5,7 @@ add_custom_target(benchmarks
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kernel-throughput/run ${CMAKE_BINARY_DIR}
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/step-bound/run ${CMAKE_BINARY_DIR}
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/step-options/run ${CMAKE_BINARY_DIR}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/extrinsic-insertion/run ${CMAKE_BINARY_DIR}
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/accuracy-of-coupling/run ${CMAKE_BINARY_DIR}
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/accuracy-vs-cost/run ${CMAKE_BINARY_DIR}
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/supershear-transition/run ${CMAKE_BINARY_DIR}
