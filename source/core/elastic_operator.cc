@@ -90,7 +90,7 @@ namespace fracas::core
       plane_strain_stress(lambda, mu, e, stress);
   }
 
-  template <bool damped, bool account, bool store_stress, bool own_stiffness>
+  template <bool damped, bool account, bool own_stiffness>
   void
   ElasticOperator::cell_loop(const std::uint32_t begin,
                              const std::uint32_t end,
@@ -99,8 +99,7 @@ namespace fracas::core
                              double             *u,
                              double             *v,
                              double             *f,
-                             double             *dissipation,
-                             double             *stress) const
+                             double             *dissipation) const
   {
     const double *area = data.cells.area.data();
     const double *grad = data.cells.gradient.data();
@@ -129,9 +128,6 @@ namespace fracas::core
           voigt_stress(&cell_stiffness[6 * std::size_t(c)], e, s);
         else
           plane_strain_stress(lambda, mu, e, s);
-        if constexpr (store_stress)
-          for (unsigned int k = 0; k < 3; ++k)
-            stress[3 * std::size_t(c) + k] = s[k];
         if constexpr (damped)
           {
             // Viscous stress eta * sym(grad v): eta (edot_xx, edot_yy,
@@ -168,23 +164,16 @@ namespace fracas::core
                                  double             *u,
                                  double             *v,
                                  double             *f,
-                                 double             *dissipation,
-                                 double             *stress) const
+                                 double             *dissipation) const
   {
     const auto run = [&](auto damped, auto accounted) -> void {
       constexpr bool d = decltype(damped)::value,
                      a = decltype(accounted)::value;
       if (has_cell_stiffness())
-        return stress ?
-                 cell_loop<d, a, true, true>(
-                   begin, end, dt, inverse_mass, u, v, f, dissipation, stress) :
-                 cell_loop<d, a, false, true>(
-                   begin, end, dt, inverse_mass, u, v, f, dissipation, stress);
-      return stress ?
-               cell_loop<d, a, true, false>(
-                 begin, end, dt, inverse_mass, u, v, f, dissipation, stress) :
-               cell_loop<d, a, false, false>(
-                 begin, end, dt, inverse_mass, u, v, f, dissipation, stress);
+        return cell_loop<d, a, true>(
+          begin, end, dt, inverse_mass, u, v, f, dissipation);
+      return cell_loop<d, a, false>(
+        begin, end, dt, inverse_mass, u, v, f, dissipation);
     };
     using yes = std::true_type;
     using no  = std::false_type;

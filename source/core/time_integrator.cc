@@ -394,8 +394,9 @@ namespace fracas::core
                      u.data(),
                      v.data(),
                      f.data(),
-                     nullptr,
-                     stress.empty() ? nullptr : stress.data());
+                     nullptr);
+    if (!stress.empty())
+      op.compute_stress(0, data.cells.n_owned, u.data(), stress.data());
     add_coupling_forces(time);
     // Tied ghost copies keep their owners' velocities (see
     // advance_tied_ghost_velocities()).
@@ -494,8 +495,10 @@ namespace fracas::core
                        u.data(),
                        v.data(),
                        f.data(),
-                       dissipation,
-                       cell_stress);
+                       dissipation);
+      // (The stresses in a pass of their own: faster than in the cell loop.)
+      if (cell_stress)
+        op.compute_stress(begin, end, u.data(), cell_stress);
     };
     // The cells other ranks need first, then the rest while their u travels.
     const auto clock = std::chrono::steady_clock::now;
