@@ -212,17 +212,12 @@ namespace fracas::interfaces
           setup.initial_stress = &initial_stress;
           setup.dashpot_fraction =
             c == core::InterfaceClass::fault ? 0.0 : dashpot_fraction;
-          setup.batch          = {offline.interfaces.begin[k],
-                                  offline.interfaces.begin[k + 1]};
-          setup.ledger         = ledger;
-          setup.communicator   = communicator;
-          setup.ties_breakable = tie_breakable;
-          if (tie_breakable && c == core::InterfaceClass::glue)
-            setup.tied_breakable = {
-              offline.interfaces
-                .begin[unsigned(core::InterfaceClass::breakable)],
-              offline.interfaces
-                .begin[unsigned(core::InterfaceClass::breakable) + 1]};
+          setup.batch        = {offline.interfaces.begin[k],
+                                offline.interfaces.begin[k + 1]};
+          setup.ledger       = ledger;
+          setup.communicator = communicator;
+          setup.ties_breakable =
+            tie_breakable && c == core::InterfaceClass::glue;
           if (tie_breakable && c == core::InterfaceClass::breakable)
             setup.ties =
               laws[unsigned(core::InterfaceClass::glue)]->node_ties();

@@ -44,27 +44,29 @@ namespace fracas::interfaces
       const core::OfflineData                             &d  = *s.data;
       const core::Interfaces                              &in = d.interfaces;
       std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-      pairs.reserve(2 * s.batch.size());
-      for (std::uint32_t i = s.batch.begin; i < s.batch.end; ++i)
-        {
-          const std::uint32_t m = 3 * in.cell_minus[i], p = 3 * in.cell_plus[i];
-          const std::uint8_t *n = &in.nodes[4 * std::size_t(i)];
-          pairs.emplace_back(m + n[0], p + n[2]);
-          pairs.emplace_back(m + n[1], p + n[3]);
-        }
-      // The breakable edges tied until their law releases them.
-      for (std::uint32_t i = s.tied_breakable.begin; i < s.tied_breakable.end;
-           ++i)
-        {
-          const std::uint32_t m = 3 * in.cell_minus[i], p = 3 * in.cell_plus[i];
-          const std::uint8_t *n = &in.nodes[4 * std::size_t(i)];
-          pairs.emplace_back(m + n[0], p + n[2]);
-          pairs.emplace_back(m + n[1], p + n[3]);
-        }
+      // The node copies at both ends of interfaces [begin, end).
+      const auto add_interfaces = [&](const std::uint32_t begin,
+                                      const std::uint32_t end) {
+        for (std::uint32_t i = begin; i < end; ++i)
+          {
+            const std::uint32_t m = 3 * in.cell_minus[i],
+                                p = 3 * in.cell_plus[i];
+            const std::uint8_t *n = &in.nodes[4 * std::size_t(i)];
+            pairs.emplace_back(m + n[0], p + n[2]);
+            pairs.emplace_back(m + n[1], p + n[3]);
+          }
+      };
+      add_interfaces(s.batch.begin, s.batch.end);
+      // The breakable edges, tied until their law releases them.
       if (s.ties_breakable)
-        for (std::size_t k = 0; k + 1 < d.ghost_breakable_pairs.size(); k += 2)
-          pairs.emplace_back(d.ghost_breakable_pairs[k],
-                             d.ghost_breakable_pairs[k + 1]);
+        {
+          const auto b = unsigned(core::InterfaceClass::breakable);
+          add_interfaces(in.begin[b], in.begin[b + 1]);
+          for (std::size_t k = 0; k + 1 < d.ghost_breakable_pairs.size();
+               k += 2)
+            pairs.emplace_back(d.ghost_breakable_pairs[k],
+                               d.ghost_breakable_pairs[k + 1]);
+        }
       // The glue edges between two ghosts (vertex ghosts, several ranks).
       for (std::size_t k = 0; k + 1 < d.ghost_glue_pairs.size(); k += 2)
         pairs.emplace_back(d.ghost_glue_pairs[k], d.ghost_glue_pairs[k + 1]);

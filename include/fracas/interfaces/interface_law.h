@@ -65,11 +65,8 @@ namespace fracas::interfaces
     energy::Ledger *ledger = nullptr;
     /// The ranks' communicator (the tie exchanges forces).
     MPI_Comm communicator = MPI_COMM_SELF;
-    /// For a tie glue: the breakable interfaces it also ties until their
-    /// law releases them (a breakable law that ties until failure); empty
-    /// otherwise.
-    Batch tied_breakable;
-    /// Whether that is so (tied_breakable may be empty on a rank).
+    /// For a tie glue: whether it also ties the breakable interfaces until
+    /// their law releases them (a breakable law that ties until failure).
     bool ties_breakable = false;
     /// For such a breakable law: the glue's ties, whose pairs it releases.
     core::NodeTies *ties = nullptr;
