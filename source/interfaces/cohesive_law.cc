@@ -207,9 +207,9 @@ namespace fracas::interfaces
                       &slip_out})
         v->assign(n, 0.0);
       activation.assign(n, std::numeric_limits<double>::quiet_NaN());
-      // With accounting the dashpot's last jump is the ledger's.
+      // (With accounting a quiet point's last jump is the dashpot's.)
       dashpot_on = dashpot[0] > 0 || dashpot[1] > 0;
-      dashpot_jump.assign(dashpot_on && !setup.ledger ? 2 * n : 0, 0.0);
+      dashpot_jump.assign(dashpot_on ? 2 * n : 0, 0.0);
       stiffness = spring_stiffness(setup, loading_factor);
       evaluate_parameters();
       delayed = std::any_of(per_point.begin(),
@@ -284,8 +284,7 @@ namespace fracas::interfaces
           wake(p, b);
       PointTraction t = cohesion<energy>(p, b, opening, slip, work);
       if (dashpot_on)
-        add_dashpot(
-          p, opening, slip, points->nx[p], points->ny[p], 1 - damage[p], t);
+        add_dashpot(p, opening, slip, 1 - damage[p], t);
       return t;
     }
 
@@ -396,8 +395,9 @@ namespace fracas::interfaces
           const std::size_t p = b * nq + q;
           PointTraction     t{normal[q], shear[q]};
           // (A pristine point is intact: 1 - D = 1.)
+          std::array<double, 2> change{};
           if (dashpot_on)
-            add_dashpot(p, opening[q], slip[q], nx, ny, 1.0, t);
+            change = add_dashpot(p, opening[q], slip[q], 1.0, t);
           if constexpr (energy)
             {
               // (A quiet point whose first evaluation is at a nonzero jump
@@ -406,13 +406,16 @@ namespace fracas::interfaces
                   (j[q][0] != 0 || j[q][1] != 0))
                 quiet[p] = 0;
               if (quiet[p])
-                ledger->account_quiet(p,
-                                      j[q][0],
-                                      j[q][1],
-                                      nx,
-                                      ny,
-                                      t.dashpot_normal,
-                                      t.dashpot_shear);
+                {
+                  if (dashpot_on)
+                    ledger->account_quiet_dashpot(p,
+                                                  change[0],
+                                                  change[1],
+                                                  t.dashpot_normal,
+                                                  t.dashpot_shear);
+                  else
+                    ledger->account_quiet_jump(p, j[q][0], j[q][1]);
+                }
               else
                 {
                   account(*ledger,
@@ -472,9 +475,10 @@ namespace fracas::interfaces
 
   private:
     /**
-     * Quiet points (with accounting; see energy::PointLedger::account_quiet):
-     * every point but those of the S_0 edges (whose traction change the
-     * budget reads every step), until it leaves the linear branch.
+     * Quiet points (with accounting; see
+     * energy::PointLedger::account_quiet_jump): every point but those of the
+     * S_0 edges (whose traction change the budget reads every step), until it
+     * leaves the linear branch.
      */
     void
     initialize_quiet_points()
@@ -502,13 +506,12 @@ namespace fracas::interfaces
     double
     write_closed_form(const std::size_t p, const std::size_t b)
     {
-      const auto   last = ledger->last_evaluation(p);
-      const double nx = points->nx[p], ny = points->ny[p], tx = ny, ty = -nx;
-      const double opening      = last[0] * nx + last[1] * ny,
-                   slip         = last[0] * tx + last[1] * ty;
+      const auto   last    = last_frame_jump(p);
+      const double opening = last[0], slip = last[1];
+      const auto   damper       = ledger->last_dashpot(p);
       const double k            = stiffness[b];
-      frame.normal[p]           = frame.sigma_n0[p] + k * opening + last[2];
-      frame.shear[p]            = frame.tau0[p] + k * slip + last[3];
+      frame.normal[p]           = frame.sigma_n0[p] + k * opening + damper[0];
+      frame.shear[p]            = frame.tau0[p] + k * slip + damper[1];
       const double spring       = 0.5 * k * (opening * opening + slip * slip);
       const double dashpot_work = ledger->value(energy::Term::dashpot, p);
       ledger->set_value(energy::Term::work,
@@ -527,6 +530,28 @@ namespace fracas::interfaces
     {
       ledger->add_work_on_cells(write_closed_form(p, b));
       quiet[p] = 0;
+      if (dashpot_on)
+        {
+          // The running accounts keep the last jump in x, y.
+          const double nx = points->nx[p], ny = points->ny[p];
+          const double opening = dashpot_jump[2 * p],
+                       slip    = dashpot_jump[2 * p + 1];
+          ledger->set_last_jump(p,
+                                opening * nx + slip * ny,
+                                opening * ny - slip * nx);
+        }
+    }
+
+    /// A quiet point's last jump in the edge frame (opening, slip) [m]:
+    /// its dashpot's, else the ledger's.
+    std::array<double, 2>
+    last_frame_jump(const std::size_t p) const
+    {
+      if (dashpot_on)
+        return {{dashpot_jump[2 * p], dashpot_jump[2 * p + 1]}};
+      const auto   last = ledger->last_jump(p);
+      const double nx = points->nx[p], ny = points->ny[p];
+      return {{last[0] * nx + last[1] * ny, last[0] * ny - last[1] * nx}};
     }
 
     /// sigma0 . n in the edge frame under the uniform initial stress, as
@@ -706,41 +731,29 @@ namespace fracas::interfaces
      * The interface dashpot (1 - D) Z [v] added to the traction, [v] =
      * ([u]_n+1 - [u]_n) / dt in the edge frame (0 at the first evaluation);
      * its part of the traction is returned for the ledger (the budget's
-     * E_dashpot, taken out of the point's springs). The last jump is the
-     * ledger's with accounting (turned into the edge frame as the loop turns
-     * the jump: the same numbers), else the law's own copy.
+     * E_dashpot, taken out of the point's springs) and the change of the
+     * jump (opening, slip) [m] for a quiet point's accounts. The last jump
+     * is the law's own copy.
      */
-    void
+    std::array<double, 2>
     add_dashpot(const std::size_t p,
                 const double      opening,
                 const double      slip,
-                const double      nx,
-                const double      ny,
                 const double      intact,
                 PointTraction    &t)
     {
-      const double inv_dt = frame.started ? 1.0 / time_step : 0.0;
-      double       dn, ds;
-      if (ledger)
-        {
-          const auto   last = ledger->last_jump(p);
-          const double tx = ny, ty = -nx;
-          dn = opening - (last[0] * nx + last[1] * ny);
-          ds = slip - (last[0] * tx + last[1] * ty);
-        }
-      else
-        {
-          dn                      = opening - dashpot_jump[2 * p];
-          ds                      = slip - dashpot_jump[2 * p + 1];
-          dashpot_jump[2 * p]     = opening;
-          dashpot_jump[2 * p + 1] = slip;
-        }
-      const double tn = intact * dashpot[0] * dn * inv_dt,
-                   ts = intact * dashpot[1] * ds * inv_dt;
+      const double inv_dt     = frame.started ? 1.0 / time_step : 0.0;
+      const double dn         = opening - dashpot_jump[2 * p];
+      const double ds         = slip - dashpot_jump[2 * p + 1];
+      dashpot_jump[2 * p]     = opening;
+      dashpot_jump[2 * p + 1] = slip;
+      const double tn         = intact * dashpot[0] * dn * inv_dt,
+                   ts         = intact * dashpot[1] * ds * inv_dt;
       t.normal += tn;
       t.shear += ts;
       t.dashpot_normal = tn;
       t.dashpot_shear  = ts;
+      return {{dn, ds}};
     }
 
     /// Any point: the full law, its state updated.

@@ -160,46 +160,58 @@ namespace fracas::energy
     }
 
     /**
-     * One evaluation of a quiet point p: a point its law keeps on a linear
-     * branch T = T0 + k [u] (plus its dashpot) since its first evaluation,
-     * at zero jump. Only the dashpot's work and the leapfrog memory (last
-     * jump, last dashpot traction) are formed; W and the work on the cells
-     * telescope to closed forms in the last jump, which the law writes when
-     * they are read (set_value(), add_work_on_cells(),
-     * set_quiet_work_on_cells()) and when the point leaves the branch.
+     * Quiet points: points their law keeps on a linear branch T = T0 + k
+     * [u] (plus its dashpot) since their first evaluation, at zero jump.
+     * W and the work on the cells telescope to closed forms in the last
+     * jump, which the law writes when they are read (set_value(),
+     * add_work_on_cells(), set_quiet_work_on_cells()) and when the point
+     * leaves the branch; per evaluation only what the closed forms cannot
+     * give is formed. Without a dashpot that is the last jump (x, y) [m]:
      */
     void
-    account_quiet(const std::size_t p,
-                  const double      jx,
-                  const double      jy,
-                  const double      nx,
-                  const double      ny,
-                  const double      dashpot_normal,
-                  const double      dashpot_shear)
+    account_quiet_jump(const std::size_t p, const double jx, const double jy)
     {
-      if (has_dashpot)
-        {
-          double *D = &previous_dashpot[2 * p];
-          if (started)
-            {
-              const double djx = jx - previous_jump[2 * p],
-                           djy = jy - previous_jump[2 * p + 1];
-              per_point[unsigned(Term::dashpot)][p] +=
-                0.5 * ((D[0] + dashpot_normal) * (djx * nx + djy * ny) +
-                       (D[1] + dashpot_shear) * (djx * ny - djy * nx));
-            }
-          D[0] = dashpot_normal;
-          D[1] = dashpot_shear;
-        }
       previous_jump[2 * p]     = jx;
       previous_jump[2 * p + 1] = jy;
     }
 
-    /// Point p's last jump (x, y) [m] (zero before the first evaluation).
+    /**
+     * With a dashpot, its work over the step, the trapezoid of its last and
+     * present traction (normal, shear) [Pa] on the change of the jump in
+     * the edge frame (@p d_opening, @p d_slip) [m], and its last traction.
+     * The last jump is the law's (its dashpot keeps it): set_last_jump()
+     * when the point leaves the branch. (At the first evaluation both
+     * tractions are zero: no work.)
+     */
+    void
+    account_quiet_dashpot(const std::size_t p,
+                          const double      d_opening,
+                          const double      d_slip,
+                          const double      dashpot_normal,
+                          const double      dashpot_shear)
+    {
+      double *D = &previous_dashpot[2 * p];
+      per_point[unsigned(Term::dashpot)][p] +=
+        0.5 *
+        ((D[0] + dashpot_normal) * d_opening + (D[1] + dashpot_shear) * d_slip);
+      D[0] = dashpot_normal;
+      D[1] = dashpot_shear;
+    }
+
+    /// Point p's last jump (x, y) [m] (zero before the first evaluation;
+    /// a quiet point's only without a dashpot).
     std::array<double, 2>
     last_jump(const std::size_t p) const
     {
       return {{previous_jump[2 * p], previous_jump[2 * p + 1]}};
+    }
+
+    /// Sets point p's last jump (x, y) [m].
+    void
+    set_last_jump(const std::size_t p, const double jx, const double jy)
+    {
+      previous_jump[2 * p]     = jx;
+      previous_jump[2 * p + 1] = jy;
     }
 
     /// True after the first evaluation.
@@ -209,14 +221,12 @@ namespace fracas::energy
       return started;
     }
 
-    /// Point p's last jump (x, y) [m] and last dashpot traction (normal,
-    /// shear; zero without the dashpot) [Pa].
-    std::array<double, 4>
-    last_evaluation(const std::size_t p) const
+    /// Point p's last dashpot traction (normal, shear; zero without the
+    /// dashpot) [Pa].
+    std::array<double, 2>
+    last_dashpot(const std::size_t p) const
     {
-      return {{previous_jump[2 * p],
-               previous_jump[2 * p + 1],
-               has_dashpot ? previous_dashpot[2 * p] : 0.0,
+      return {{has_dashpot ? previous_dashpot[2 * p] : 0.0,
                has_dashpot ? previous_dashpot[2 * p + 1] : 0.0}};
     }
 
