@@ -342,7 +342,9 @@ namespace fracas::interfaces
      * Returns false (nothing changed) if a point is not on that branch.
      */
     // (Inlined into run_point_loop: as a call, its jump came through memory
-    // and the force loop waited on it; 1.3 x faster inlined, bit for bit.)
+    // and the force loop waited on it. Inlined, the couplings ran 1.33 x
+    // faster with the accounts and 1.2 x without, bit for bit:
+    // benchmarks/kernel-throughput/results/accounting.txt.)
     template <bool energy>
     [[gnu::always_inline]] inline bool
     linear_interface(const std::uint32_t  i,
