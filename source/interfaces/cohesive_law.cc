@@ -418,7 +418,7 @@ namespace fracas::interfaces
                                                   t.dashpot_normal,
                                                   t.dashpot_shear);
                   else
-                    ledger->account_quiet_jump(p, j[q][0], j[q][1]);
+                    ledger->set_last_jump(p, j[q][0], j[q][1]);
                 }
               else
                 {
@@ -480,7 +480,7 @@ namespace fracas::interfaces
   private:
     /**
      * Quiet points (with accounting; see
-     * energy::PointLedger::account_quiet_jump): every point but those of the
+     * energy::PointLedger::set_last_jump): every point but those of the
      * S_0 edges (whose traction change the budget reads every step), until it
      * leaves the linear branch.
      */

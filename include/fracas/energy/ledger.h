@@ -165,23 +165,14 @@ namespace fracas::energy
      * W and the work on the cells telescope to closed forms in the last
      * jump, which the law writes when they are read (set_value(),
      * add_work_on_cells(), set_quiet_work_on_cells()) and when the point
-     * leaves the branch; per evaluation only what the closed forms cannot
-     * give is formed. Without a dashpot that is the last jump (x, y) [m]:
-     */
-    void
-    account_quiet_jump(const std::size_t p, const double jx, const double jy)
-    {
-      previous_jump[2 * p]     = jx;
-      previous_jump[2 * p + 1] = jy;
-    }
-
-    /**
-     * With a dashpot, its work over the step, the trapezoid of its last and
-     * present traction (normal, shear) [Pa] on the change of the jump in
-     * the edge frame (@p d_opening, @p d_slip) [m], and its last traction.
-     * The last jump is the law's (its dashpot keeps it): set_last_jump()
-     * when the point leaves the branch. (At the first evaluation both
-     * tractions are zero: no work.)
+     * leaves the branch. Per evaluation only what the closed forms cannot
+     * give is formed: without a dashpot the last jump (set_last_jump());
+     * with one, here, the dashpot's work over the step, the trapezoid of its
+     * last and present traction (normal, shear) [Pa] on the change of the
+     * jump in the edge frame (@p d_opening, @p d_slip) [m], and its last
+     * traction. That last jump is the law's (its dashpot keeps it):
+     * set_last_jump() when the point leaves the branch. (At the first
+     * evaluation both tractions are zero: no work.)
      */
     void
     account_quiet_dashpot(const std::size_t p,
@@ -206,7 +197,8 @@ namespace fracas::energy
       return {{previous_jump[2 * p], previous_jump[2 * p + 1]}};
     }
 
-    /// Sets point p's last jump (x, y) [m].
+    /// Sets point p's last jump (x, y) [m] (a quiet point's without a
+    /// dashpot, or when it leaves the branch).
     void
     set_last_jump(const std::size_t p, const double jx, const double jy)
     {

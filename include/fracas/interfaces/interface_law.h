@@ -225,7 +225,7 @@ namespace fracas::interfaces
 
     /**
      * With accounting: brings the per-point accounts that a law keeps in
-     * closed form (quiet points, energy::PointLedger::account_quiet_jump
+     * closed form (quiet points, energy::PointLedger::set_last_jump
      * and account_quiet_dashpot) up to date, before anything reads them (the
      * time loop calls it before the postprocessors run). Default: nothing to
      * do.
