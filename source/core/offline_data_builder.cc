@@ -449,13 +449,13 @@ namespace fracas::core
                                             classify,
                                             InterfaceClass::glue,
                                             data.ghost_glue_pair_on_surface);
-        std::vector<std::uint8_t> unused;
-        data.ghost_breakable_pairs = ghost_pairs(ordered,
-                                                 data.cells,
-                                                 index,
-                                                 classify,
-                                                 InterfaceClass::breakable,
-                                                 unused);
+        data.ghost_breakable_pairs =
+          ghost_pairs(ordered,
+                      data.cells,
+                      index,
+                      classify,
+                      InterfaceClass::breakable,
+                      data.ghost_breakable_pair_on_surface);
       }
     return data;
   }

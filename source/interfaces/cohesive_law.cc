@@ -6,6 +6,7 @@
 
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
+#include <fracas/core/tie_surface.h>
 #include <fracas/interfaces/point_law.h>
 #include <fracas/interfaces/tie_release.h>
 #include <fracas/laws/cohesive_point.h>
@@ -144,6 +145,38 @@ namespace fracas::interfaces
       return {{"extrinsic insertions", tie_release.released_here()},
               {"insertions taken late from another rank",
                double(tie_release.late())}};
+    }
+
+    /**
+     * Extrinsic, with the energy budget's S_0: an S_0 edge stays tied (the
+     * clusters at its ends are held, so a failed one could not open), and
+     * the budget reads its traction from the ties at its two ends, as the
+     * glue's (core::TieSurface).
+     */
+    unsigned int
+    traction_points(const std::uint32_t i,
+                    double              s[2],
+                    double              weight[2]) const override
+    {
+      if (holds_surface())
+        return core::TieSurface::end_points(setup.data->interfaces.length[i],
+                                            s,
+                                            weight);
+      return PointLaw::traction_points(i, s, weight);
+    }
+
+    void
+    traction_change(const std::uint32_t i,
+                    const unsigned int  q,
+                    const double       *u,
+                    double              t[2]) const override
+    {
+      if (!holds_surface())
+        return PointLaw::traction_change(i, q, u, t);
+      if (!tie_surface.indexed())
+        tie_surface.index(
+          *setup.data, *setup.ties, setup.batch.begin, setup.batch.end, true);
+      tie_surface.traction(i, q, t);
     }
 
     /// A tied edge has no spring compliance.
@@ -324,7 +357,7 @@ namespace fracas::interfaces
                                                     frame.sigma_n0[p] + dn,
                                                     frame.tau0[p] + ds);
           }
-      if (!fails)
+      if (!fails || (holds_surface() && on_surface(i)))
         return true;
       release(b, dn, ds);
       return false;
@@ -686,6 +719,20 @@ namespace fracas::interfaces
       tie_release.release(b);
     }
 
+    /// Extrinsic with the energy budget's S_0 (its tied edges stay tied).
+    bool
+    holds_surface() const
+    {
+      return extrinsic && setup.ties && !setup.ties->inside.empty();
+    }
+
+    bool
+    on_surface(const std::uint32_t i) const
+    {
+      const auto &surface = setup.data->interfaces.energy_surface;
+      return std::binary_search(surface.begin(), surface.end(), i);
+    }
+
     /// The insertion of interface b with this step's mean cell stress.
     void
     release_with_current_stress(const std::size_t b)
@@ -898,10 +945,11 @@ namespace fracas::interfaces
     // it, per point the jump (opening, slip) at which its springs gave the
     // traction at the insertion, per interface end its cluster and pair in
     // the ties; the cells' stresses of this step.
-    bool                extrinsic = false;
-    std::vector<double> offset;
-    const double       *cell_stress = nullptr;
-    TieRelease          tie_release;
+    bool                     extrinsic = false;
+    std::vector<double>      offset;
+    const double            *cell_stress = nullptr;
+    TieRelease               tie_release;
+    mutable core::TieSurface tie_surface;
     // The initial stress, if uniform and used by linear_interface().
     bool                             uniform_stress = false;
     core::InitialStressField::Tensor uniform_sigma0 = {{0, 0, 0}};

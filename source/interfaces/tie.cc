@@ -6,6 +6,7 @@
 
 #include <fracas/core/ghost_exchange.h>
 #include <fracas/core/node_ties.h>
+#include <fracas/core/tie_surface.h>
 #include <fracas/interfaces/interface_law.h>
 
 #include <algorithm>
@@ -136,26 +137,20 @@ namespace fracas::interfaces
              ties.total_mass.size() * (sizeof(double) + sizeof(std::uint32_t));
     }
 
-    /// At the edge's two ends (for the energy budget's S_0): the trapezoid,
-    /// exact for the linear displacement and a uniform sigma0.
+    /// At the edge's two ends (for the energy budget's S_0).
     unsigned int
     traction_points(const std::uint32_t i,
                     double              s[2],
                     double              weight[2]) const override
     {
-      s[0]      = 0;
-      s[1]      = 1;
-      weight[0] = weight[1] = 0.5 * setup.data->interfaces.length[i];
-      return 2;
+      return core::TieSurface::end_points(setup.data->interfaces.length[i],
+                                          s,
+                                          weight);
     }
 
-    /**
-     * On an S_0 edge: the tie force on the inside copies of the cluster at
-     * end q (NodeTies::inside_tie_force), shared among the cluster's S_0
-     * edges and spread over the point's weight, as the traction of the plus
-     * side on the minus side. Zero at a vertex the fault ties (the fault
-     * accounts its copies).
-     */
+    /// On an S_0 edge: its share of the tie force at end q
+    /// (core::TieSurface; indexed at the first use, after the fault took
+    /// its vertices).
     void
     traction_change(const std::uint32_t i,
                     const unsigned int  q,
@@ -165,75 +160,19 @@ namespace fracas::interfaces
       t[0] = t[1] = 0;
       if (ties.inside.empty())
         return;
-      if (!surface_indexed)
-        index_surface_edges();
-      const std::size_t  k = 2 * std::size_t(i - setup.batch.begin) + q;
-      const std::int64_t c = surface_end[k];
-      if (c < 0)
-        return;
-      t[0] = surface_scale[k] * ties.inside_tie_force[2 * c];
-      t[1] = surface_scale[k] * ties.inside_tie_force[2 * c + 1];
+      if (!surface.indexed())
+        surface.index(*setup.data,
+                      ties,
+                      setup.batch.begin,
+                      setup.batch.end,
+                      setup.ties_breakable);
+      surface.traction(i, q, t);
     }
 
   private:
-    /**
-     * Per end of the batch's S_0 edges (after the fault took its vertices):
-     * the cluster there and the factor that turns its inside tie force into
-     * the edge's traction, +-1 / (n_c L / 2), n_c the S_0 edges ending at the
-     * cluster (those between two ghosts included), the sign + if the minus
-     * side is inside.
-     */
-    void
-    index_surface_edges() const
-    {
-      const auto &in = setup.data->interfaces;
-      const auto  cluster =
-        ties.cluster_of_nodes(3 * std::size_t(setup.data->cells.n_total()));
-      std::vector<std::uint8_t> inside_node(cluster.size(), 0);
-      for (std::size_t k = 0; k < ties.dof.size(); ++k)
-        inside_node[ties.dof[k] / 2] = ties.inside[k];
-      std::vector<double> edges(ties.n_clusters(), 0.0);
-      surface_end.assign(2 * std::size_t(setup.batch.size()), -1);
-      surface_scale.assign(surface_end.size(), 0.0);
-      for (const std::uint32_t i : in.energy_surface)
-        if (i >= setup.batch.begin && i < setup.batch.end)
-          for (unsigned int q = 0; q < 2; ++q)
-            {
-              const std::size_t node = 3 * std::size_t(in.cell_minus[i]) +
-                                       in.nodes[4 * std::size_t(i) + q];
-              surface_end[2 * std::size_t(i - setup.batch.begin) + q] =
-                cluster[node];
-              if (cluster[node] >= 0)
-                edges[cluster[node]] += 1;
-            }
-      const auto &pairs = setup.data->ghost_glue_pairs;
-      for (std::size_t k = 0; k < setup.data->ghost_glue_pair_on_surface.size();
-           ++k)
-        if (setup.data->ghost_glue_pair_on_surface[k])
-          if (const std::int64_t c = cluster[pairs[2 * k]]; c >= 0)
-            edges[c] += 1;
-      for (const std::uint32_t i : in.energy_surface)
-        if (i >= setup.batch.begin && i < setup.batch.end)
-          for (unsigned int q = 0; q < 2; ++q)
-            {
-              const std::size_t  k = 2 * std::size_t(i - setup.batch.begin) + q;
-              const std::int64_t c = surface_end[k];
-              if (c < 0)
-                continue;
-              const std::size_t node = 3 * std::size_t(in.cell_minus[i]) +
-                                       in.nodes[4 * std::size_t(i) + q];
-              surface_scale[k] = (inside_node[node] ? 1.0 : -1.0) /
-                                 (edges[c] * 0.5 * in.length[i]);
-            }
-      surface_indexed = true;
-    }
-
     core::NodeTies                       ties;
     std::unique_ptr<core::GhostExchange> force_exchange;
-    // The S_0 ends (index_surface_edges(), built at the first use).
-    mutable bool                      surface_indexed = false;
-    mutable std::vector<std::int64_t> surface_end;
-    mutable std::vector<double>       surface_scale;
+    mutable core::TieSurface             surface;
   };
 
   FRACAS_REGISTER_GLUE_LAW(

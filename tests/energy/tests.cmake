@@ -32,6 +32,23 @@ fracas_run(energy/tie-inner-s0-2-ranks-run output-energy-tie-inner-s0-2 ${MPI2} 
 set_tests_properties(energy/tie-inner-s0-2-ranks-run PROPERTIES PROCESSORS 2)
 fracas_check(energy/tie-inner-s0-2-ranks energy/tie-inner-s0-2-ranks-run ${BUDGET} output-energy-tie-inner-s0-2
   --max-rel-residual 1e-4 --positive ER)
+# The extrinsic insertion (every edge breakable, tied until its cells'
+# stress reaches the strength; a pulse breaks about 1170 edges): the S_0
+# edges of the breakable class are tied too, and the work through them is
+# their share of the tie force as for the glue (core::TieSurface). Measured
+# 5.8e-6 on 1 rank, 4.9e-6 on 2; with the breakable S_0 edges' traction
+# left out (before session 17) 1.6.
+set(EXTRINSIC_BOX ${INNER_S0} --set "Interfaces/Glue law=tie" --set "Time/CFL number=0.1"
+  --set "Interfaces/Breakable law=cohesive" --set "Interfaces/Breakable region=1"
+  --set "Interfaces/cohesive/Insertion=extrinsic" --set "Interfaces/cohesive/Shear strength=19e6"
+  --set "Interfaces/cohesive/Critical slip distance=0.01" --set "Interfaces/cohesive/Static friction=0.1"
+  --set "Interfaces/cohesive/Dynamic friction=0.05")
+budget_effect(extrinsic-inner-s0 "--positive;EG_off" ${EXTRINSIC_BOX})
+fracas_run(energy/extrinsic-inner-s0-2-ranks-run output-energy-extrinsic-inner-s0-2 ${MPI2} ${FRACAS} ${BOX}
+  ${EXTRINSIC_BOX} --output output-energy-extrinsic-inner-s0-2)
+set_tests_properties(energy/extrinsic-inner-s0-2-ranks-run PROPERTIES PROCESSORS 2)
+fracas_check(energy/extrinsic-inner-s0-2-ranks energy/extrinsic-inner-s0-2-ranks-run ${BUDGET}
+  output-energy-extrinsic-inner-s0-2 --max-rel-residual 1e-4 --positive EG_off)
 budget_effect(absorbing "--positive;E_absorbed" --set "Boundary conditions/Left=absorbing"
   --set "Boundary conditions/Right=absorbing" --set "Boundary conditions/Top=absorbing"
   --set "Boundary conditions/Bottom=absorbing")

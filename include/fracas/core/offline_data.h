@@ -179,6 +179,8 @@ namespace fracas::core
     /// breakable law that ties until failure releases them as their owners
     /// do).
     std::vector<std::uint32_t> ghost_breakable_pairs;
+    /// Per pair of ghost_breakable_pairs: 1 if its edge is on S_0.
+    std::vector<std::uint8_t> ghost_breakable_pair_on_surface;
     /// Per class, the points of its point law (empty for the glue).
     std::array<PointGeometry, n_interface_classes> points;
 
