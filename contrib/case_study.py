@@ -93,9 +93,14 @@ def log_figures(log_text):
     def grab(pattern, cast=float):
         m = re.search(pattern, log_text, re.M)
         return cast(m.group(1)) if m else math.nan
+    stress = re.search(r"^Initial stress: sigma_xx0 = (\S+) MPa, sigma_yy0 = (\S+) MPa, sigma_xy0 = (\S+) MPa",
+                       log_text, re.M)
+    # R_0 from the scene constants (6 digits) if printed, else the depth model's line (4).
+    r0 = grab(r"^Scene constants: .*\bR0 = ([0-9.e+-]+)")
     return {"cells": grab(r"Distributed: \d+ rank\(s\), (\d+) cells", int),
             "steps": grab(r"^Done: (\d+) steps", int),
-            "r0": grab(r"R_0 = ([0-9.e+-]+) m, L_c"),
+            "r0": r0 if math.isfinite(r0) else grab(r"R_0 = ([0-9.e+-]+) m, L_c"),
+            "sigma0": [float(v) * 1e6 for v in stress.groups()] if stress else [math.nan] * 3,
             "cs": grab(r"c_s = ([0-9.e+-]+) m/s"),
             "cp": grab(r"c_p = ([0-9.e+-]+) m/s")}
 
@@ -181,7 +186,7 @@ class Figures:
 
     def save(self, fig, name, header, rows):
         for ext in ("png", "pdf"):
-            fig.savefig(os.path.join(self.directory, f"{name}.{ext}"), dpi=150, bbox_inches="tight")
+            fig.savefig(os.path.join(self.directory, f"{name}.{ext}"), dpi=110, bbox_inches="tight")
         self.plt.close(fig)
         with open(os.path.join(self.directory, f"{name}.csv"), "w") as f:
             w = csv.writer(f, lineterminator="\n")
@@ -262,7 +267,7 @@ def fracture_density(F):
     rows = []
     for ax, (depth, _) in zip(axes[:, 0], cases):
         xe, ye, p21 = maps[depth]
-        image = ax.pcolormesh(xe, ye, p21 / norm, vmin=0, vmax=1, cmap="viridis")
+        image = ax.pcolormesh(xe, ye, p21 / norm, vmin=0, vmax=1, cmap="viridis", rasterized=True)
         ax.set_aspect("equal")
         ax.set_title(f"{depth} km: P21 / max at {reference} km", fontsize=8)
         damaged = p21[p21 > 0]
@@ -288,11 +293,28 @@ def rose_diagrams(F):
         for name, colour in (("tensile", "tab:red"), ("shear", "tab:blue"), ("mixed", "0.6")):
             ax.bar(centres, result[name], width=np.radians(10), bottom=bottom, color=colour)
             bottom += result[name]
+        planes = potential_planes(F.info[scene])
+        top = max(bottom.max(), 1e-9)
+        for angle, style in zip(planes, ("r--", "b:", "b:")):
+            ax.plot([math.radians(angle)] * 2, [0, top], style, lw=1)
         ax.set_thetamax(180)
-        ax.set_title(f"{depth} km", fontsize=8)
+        ax.set_title(f"{depth} km (dashed: sigma_1, dotted: Mohr-Coulomb planes)", fontsize=6)
         for k in range(len(centres)):
-            rows.append([depth, edges[k], edges[k + 1], result["tensile"][k], result["shear"][k], result["mixed"][k]])
-    F.save(fig, "rose_diagrams", ["depth_km", "angle_min_deg", "angle_max_deg", "tensile", "shear", "mixed"], rows)
+            rows.append([depth, edges[k], edges[k + 1], result["tensile"][k], result["shear"][k], result["mixed"][k],
+                         *planes])
+    F.save(fig, "rose_diagrams", ["depth_km", "angle_min_deg", "angle_max_deg", "tensile", "shear", "mixed",
+                                  "sigma1_deg", "mohr_coulomb_plane_1_deg", "mohr_coulomb_plane_2_deg"], rows)
+
+
+def potential_planes(info, static_friction=0.6):
+    """The potential planes of the initial stress, in degrees from the fault
+    (0-180, the rose's convention): the sigma_1 direction (a tensile crack
+    opens along it) and the two Mohr-Coulomb planes at sigma_1 +- (45 -
+    phi / 2), tan(phi) = f_s."""
+    sxx, syy, sxy = info["sigma0"]
+    sigma1 = math.degrees(0.5 * math.atan2(2 * sxy, sxx - syy)) + 90  # the most compressive axis
+    half = 45 - 0.5 * math.degrees(math.atan(static_friction))
+    return [a % 180 for a in (sigma1, sigma1 - half, sigma1 + half)]
 
 
 def rayleigh_speed(cs, cp):
@@ -322,7 +344,8 @@ def slip_rate_xt(F):
         times, xs = np.unique(t), np.unique(x)
         field = np.full((len(times), len(xs)), np.nan)
         field[np.searchsorted(times, t), np.searchsorted(xs, x)] = v
-        ax.pcolormesh(xs / r0, times * cs / r0, np.log10(np.maximum(field, 1e-3)), vmin=-3, vmax=1, cmap="magma")
+        ax.pcolormesh(xs / r0, times * cs / r0, np.log10(np.maximum(field, 1e-3)), vmin=-3, vmax=1, cmap="magma",
+                      rasterized=True)
         cr = rayleigh_speed(cs, cp)
         times_x = rupture_velocity.read_times(F.path(scene), "t_slip_rate")
         # The wave-speed slopes from the front at x = 3 R_0 (out of the
@@ -371,6 +394,43 @@ def rupture_speed(F):
     ax.set_ylabel("v_r / c_s (capped at 2)")
     ax.legend(fontsize=7)
     F.save(fig, "rupture_velocity", ["scene", "x_R0", "speed_over_cs"], rows)
+
+
+def transition_against_depth(F):
+    """Every scene's supershear transition (per side; the first x >= 3 R_0
+    from which the speed stays above c_s over 2 R_0, 1 R_0 fits) and its
+    mean rupture speed over 10 <= |x| < 20 R_0, against depth."""
+    found = [(int(m.group(1)), m.group(2), m.group(3) == "damage", s) for s in F.scenes
+             for m in [re.match(r"z(\d+)km-S([0-9.]+)-(damage|no-damage)$", s)] if m]
+    if not found:
+        return F.skip("transition_against_depth", "no case-study scene has run")
+    rows = []
+    for depth, ratio, damaged, scene in sorted(found):
+        info = F.info[scene]
+        r0, cs = info["r0"], info["cs"]
+        times = rupture_velocity.read_times(F.path(scene), "t_slip_rate")
+        row = [scene, depth, ratio, int(damaged)]
+        speeds = []
+        for sign in (1, -1):
+            prof, _ = rupture_velocity.side_profile(times, sign, r0, 0.5)
+            row.append(rupture_velocity.transition(prof, cs, 3 * r0, 2 * r0) / r0)
+            within = [v for x, v, _ in prof if 10 * r0 <= x < 20 * r0 and math.isfinite(v)]
+            speeds.append(sum(within) / len(within) / cs if within else math.nan)
+        rows.append(row + speeds)
+    fig, (ax1, ax2) = F.plt.subplots(1, 2, figsize=(10, 3.8))
+    for ratio, damaged, style in (("1.0", 0, "o-"), ("1.0", 1, "o--"), ("0.7", 0, "s-"), ("0.7", 1, "s--")):
+        group = [r for r in rows if r[2] == ratio and r[3] == damaged]
+        label = f"S = {ratio}, {'damage' if damaged else 'no damage'}"
+        ax1.plot([r[1] for r in group], [0.5 * (r[4] + r[5]) for r in group], style, label=label)
+        ax2.plot([r[1] for r in group], [0.5 * (r[6] + r[7]) for r in group], style, label=label)
+    ax1.set_xlabel("depth [km]")
+    ax1.set_ylabel("supershear transition x / R_0 (mean of the sides; none: not drawn)")
+    ax2.set_xlabel("depth [km]")
+    ax2.set_ylabel("mean rupture speed 10-20 R_0 / c_s")
+    ax1.legend(fontsize=7)
+    F.save(fig, "transition_against_depth",
+           ["scene", "depth_km", "S", "damage", "transition_right_R0", "transition_left_R0",
+            "speed_10_20_right_over_cs", "speed_10_20_left_over_cs"], rows)
 
 
 def energy_ratio(F):
@@ -442,7 +502,7 @@ def near_field_spectra(F):
         for station in np.unique(data["station"]).astype(int):
             rec = data[data["station"] == station]
             x, y = rec["x"][0] / r0, rec["y"][0] / r0
-            if abs(y + 0.5) > 0.01:  # R_0 from the log has 4 digits
+            if abs(y + 0.5) > 0.01:  # (the stations sit at the nearest node)
                 continue
             arrival = math.hypot(x, y) * r0 / cp  # the first (P) arrival from the hypocentre
             f, amp = paper_analyses.amplitude_spectrum(rec["t"], rec["ay"], t_start=arrival)
@@ -549,7 +609,7 @@ def record_section(F):
         power = np.array([np.abs(np.fft.rfft(near["ay"][i:i + width] * window)) for i in starts]).T
         power /= np.maximum(power.max(axis=1, keepdims=True), 1e-300)
         f = np.fft.rfftfreq(width, dt)
-        ax2.pcolormesh(near["t"][starts] + 0.5 * width * dt, f, power, cmap="viridis", shading="auto")
+        ax2.pcolormesh(near["t"][starts] + 0.5 * width * dt, f, power, cmap="viridis", shading="auto", rasterized=True)
         ax2.set_yscale("symlog", linthresh=1.0)
         ax2.set_ylim(0.5, min(100.0, f[-1]))
     ax2.set_xlabel("t [s]")
@@ -557,11 +617,49 @@ def record_section(F):
     F.save(fig, "record_section", ["y_R0", "peak_acceleration_m_s2"], rows)
 
 
+def high_frequency_with_distance(F):
+    """The near-field radiation's high-frequency content against distance
+    from the fault: at x = 12.4 R_0, y = -0.5, -1, -2 R_0, the RMS of the
+    band-passed, Tukey-windowed amplitude spectrum (paper_analyses) of the
+    fault-normal acceleration over 20-100 Hz and over 0.5-5 Hz, with damage
+    and in the twin, and their ratios (the paper: enhanced up to ~2 R_0)."""
+    pair = ("z2km-S1.0-damage", "z2km-S1.0-no-damage")
+    if not all(os.path.exists(F.path(s, "stations", "stations.csv")) for s in pair):
+        return F.skip("high_frequency_with_distance", "needs both 2 km S = 1.0 scenes with stations")
+    import numpy as np
+
+    def band_levels(scene):
+        records, r0 = station_records(F, scene)
+        cp = F.info[scene]["cp"]
+        levels = {}
+        for rec in records.values():
+            x, y = rec["x"][0] / r0, rec["y"][0] / r0
+            if abs(x - 12.4) > 0.01:
+                continue
+            f, amp = paper_analyses.amplitude_spectrum(rec["t"], rec["ay"], t_start=math.hypot(x, y) * r0 / cp)
+            rms = [float(np.sqrt(np.mean(amp[(f >= lo) & (f <= hi)] ** 2))) for lo, hi in ((20, 100), (0.5, 5))]
+            levels[round(y, 2)] = rms
+        return levels
+
+    damaged, twin = band_levels(pair[0]), band_levels(pair[1])
+    rows = [[y, *damaged[y], *twin[y], damaged[y][0] / twin[y][0], damaged[y][1] / twin[y][1]]
+            for y in sorted(damaged, reverse=True) if y in twin]
+    fig, ax = F.plt.subplots(figsize=(5, 3.5))
+    ax.semilogy([-r[0] for r in rows], [r[5] for r in rows], "o-", label="20-100 Hz")
+    ax.semilogy([-r[0] for r in rows], [r[6] for r in rows], "s--", label="0.5-5 Hz")
+    ax.axhline(1, color="k", lw=0.5)
+    ax.set_xlabel("distance from the fault -y / R_0 (x = 12.4 R_0)")
+    ax.set_ylabel("spectral level, damage / twin")
+    ax.legend(fontsize=7)
+    F.save(fig, "high_frequency_with_distance",
+           ["y_R0", "hf_damage", "lf_damage", "hf_twin", "lf_twin", "hf_ratio", "lf_ratio"], rows)
+
+
 def figures(a):
     F = Figures(a.output)
     for draw in (fracture_networks, type_fractions, fracture_density, rose_diagrams, damage_zone, slip_rate_xt,
-                 rupture_speed, energy_ratio, energy_against_depth, stacked_budget, near_field_spectra,
-                 record_section):
+                 rupture_speed, transition_against_depth, energy_ratio, energy_against_depth, stacked_budget, near_field_spectra,
+                 record_section, high_frequency_with_distance):
         draw(F)
     F.skip("potential_failure", "needs the visualization output of a scene: contrib/potential_failure.py DIR")
     F.write_readme()

@@ -38,8 +38,15 @@ EXPECTED = {
     "stacked_budget": ["L_R0", "ER", "EK", "EG_on", "EG_off", "EH_on", "EH_off", "E_viscous", "E_springs",
                        "E_dashpot"],
     "record_section": ["y_R0", "peak_acceleration_m_s2"],
+    "transition_against_depth": ["scene", "depth_km", "S", "damage", "transition_right_R0", "transition_left_R0",
+                                 "speed_10_20_right_over_cs", "speed_10_20_left_over_cs"],
+    "high_frequency_with_distance": ["y_R0", "hf_damage", "lf_damage", "hf_twin", "lf_twin", "hf_ratio",
+                                     "lf_ratio"],
 }
-MAY_BE_NAN = {("slip_rate_xt", "transition_right_R0"), ("near_field_spectra", "f_crit_Hz")}
+MAY_BE_NAN = {("slip_rate_xt", "transition_right_R0"), ("near_field_spectra", "f_crit_Hz"),
+              ("transition_against_depth", "transition_right_R0"), ("transition_against_depth", "transition_left_R0"),
+              ("transition_against_depth", "speed_10_20_right_over_cs"),
+              ("transition_against_depth", "speed_10_20_left_over_cs")}
 
 
 def main():

@@ -6,7 +6,7 @@
 # must fail.
 set(CLAIMS ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/claims_check.py ${PROJECT_SOURCE_DIR})
 fracas_test(docs/readme-figures-match-results ${CLAIMS} ${PROJECT_SOURCE_DIR}/README.md
-  ${PROJECT_SOURCE_DIR}/prm/README.md)
+  ${PROJECT_SOURCE_DIR}/prm/README.md ${PROJECT_SOURCE_DIR}/doc/case-study.md)
 fracas_test(docs/changed-readme-figure-fails ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}/README.md
   -DCOPY=${CMAKE_CURRENT_BINARY_DIR}/README-changed.md -P ${CMAKE_CURRENT_LIST_DIR}/change_a_figure.cmake)
 fracas_must_fail(docs/changed-readme-figure-check "" "says .* is"
