@@ -399,11 +399,13 @@ def rupture_speed(F):
 def transition_against_depth(F):
     """Every scene's supershear transition (per side; the first x >= 3 R_0
     from which the speed stays above c_s over 2 R_0, 1 R_0 fits) and its
-    mean rupture speed over 10 <= |x| < 20 R_0, against depth."""
+    median rupture speed over 10 <= |x| < 20 R_0 (the median: a fit across
+    the transition's kink gives a few huge speeds), against depth."""
     found = [(int(m.group(1)), m.group(2), m.group(3) == "damage", s) for s in F.scenes
              for m in [re.match(r"z(\d+)km-S([0-9.]+)-(damage|no-damage)$", s)] if m]
     if not found:
         return F.skip("transition_against_depth", "no case-study scene has run")
+    import numpy as np
     rows = []
     for depth, ratio, damaged, scene in sorted(found):
         info = F.info[scene]
@@ -415,7 +417,7 @@ def transition_against_depth(F):
             prof, _ = rupture_velocity.side_profile(times, sign, r0, 0.5)
             row.append(rupture_velocity.transition(prof, cs, 3 * r0, 2 * r0) / r0)
             within = [v for x, v, _ in prof if 10 * r0 <= x < 20 * r0 and math.isfinite(v)]
-            speeds.append(sum(within) / len(within) / cs if within else math.nan)
+            speeds.append(float(np.median(within)) / cs if within else math.nan)
         rows.append(row + speeds)
     fig, (ax1, ax2) = F.plt.subplots(1, 2, figsize=(10, 3.8))
     for ratio, damaged, style in (("1.0", 0, "o-"), ("1.0", 1, "o--"), ("0.7", 0, "s-"), ("0.7", 1, "s--")):
@@ -424,9 +426,9 @@ def transition_against_depth(F):
         ax1.plot([r[1] for r in group], [0.5 * (r[4] + r[5]) for r in group], style, label=label)
         ax2.plot([r[1] for r in group], [0.5 * (r[6] + r[7]) for r in group], style, label=label)
     ax1.set_xlabel("depth [km]")
-    ax1.set_ylabel("supershear transition x / R_0 (mean of the sides; none: not drawn)")
+    ax1.set_ylabel("transition x / R_0 (mean of the sides)")
     ax2.set_xlabel("depth [km]")
-    ax2.set_ylabel("mean rupture speed 10-20 R_0 / c_s")
+    ax2.set_ylabel("median rupture speed 10-20 R_0 / c_s")
     ax1.legend(fontsize=7)
     F.save(fig, "transition_against_depth",
            ["scene", "depth_km", "S", "damage", "transition_right_R0", "transition_left_R0",
