@@ -59,10 +59,20 @@ def parse_depths(text):
     return [int(v) for v in text.split(",")]
 
 
-def postprocessor_sets(damaged, stations, energy):
+# The scene whose bulk stress the potential-failure figure reads (VTU every
+# 10th output step: t = 0, 20, 40 R_0 / c_s; the figure takes 40, when the
+# fronts are near 30 R_0).
+SNAPSHOT_SCENE = "z2km-S1.0-no-damage"
+SNAPSHOT_TIME = 40  # R_0 / c_s
+
+
+def postprocessor_sets(damaged, stations, energy, snapshots=False):
     names = ["fault"] + (["energy budget"] if energy else []) + (["stations"] if stations else [])
     names += ["fractures", "fracture statistics"] if damaged else []
+    names += ["visualization"] if snapshots else []
     sets = [f"Postprocessors/List of postprocessors={', '.join(names)}"]
+    if snapshots:
+        sets += ["Postprocessors/visualization/Every n output steps=10"]
     if stations:
         sets += [f"Postprocessors/stations/Lines={STATION_LINES}",
                  f"Postprocessors/stations/Points={STATION_POINTS}",
@@ -79,7 +89,8 @@ def newest_checkpoint(directory):
 def command(a, scene, out):
     prm = os.path.join(HERE, "..", "prm", "case-study", scene + ".prm")
     cmd = (["mpirun", "-np", str(a.ranks)] if a.ranks > 1 else []) + [os.path.join(a.build, "fracas"), prm]
-    sets = postprocessor_sets("no-damage" not in scene, not a.no_stations, not a.no_energy)
+    sets = postprocessor_sets("no-damage" not in scene, not a.no_stations, not a.no_energy,
+                              snapshots=scene == SNAPSHOT_SCENE)
     sets += ["Checkpoint/Wall time interval=600"] + a.set
     for s in sets:
         cmd += ["--set", s]
@@ -657,13 +668,72 @@ def high_frequency_with_distance(F):
            ["y_R0", "hf_damage", "lf_damage", "hf_twin", "lf_twin", "hf_ratio", "lf_ratio"], rows)
 
 
+def potential_failure_area(F):
+    """The potential failure area of the elastic twin (2 km, S = 1.0) at
+    t = SNAPSHOT_TIME R_0 / c_s: I_1 / I_1^init and d_MC / d_MC^init per cell (the
+    initial stress plus the VTU's stress change; d_MC with C_II^p and f_s,
+    contrib/potential_failure.py), under the damage run's fractures
+    activated by then. CSV: per x band (+-1 R_0) the largest |y| where d_MC
+    >= 1 or the largest principal stress reaches C_I^p, per side."""
+    twin, damaged = SNAPSHOT_SCENE, SNAPSHOT_SCENE.replace("no-damage", "damage")
+    if not glob.glob(F.path(twin, "vtu", "solution_*.vtu")):
+        return F.skip("potential_failure", f"{twin} has no VTU snapshots (run it with this script's run)")
+    import numpy as np
+    import potential_failure
+    info = F.info[twin]
+    r0, cs = info["r0"], info["cs"]
+    sxx0, syy0, sxy0 = info["sigma0"]
+    chosen = min(potential_failure.snapshots(F.path(twin)), key=lambda s: abs(s[0] * cs / r0 - SNAPSHOT_TIME))
+    time, centroid, ds = chosen
+    sxx, syy, sxy = sxx0 + ds["stress_xx"], syy0 + ds["stress_yy"], sxy0 + ds["stress_xy"]
+    scene_constants = re.search(r"CIIp = ([0-9.e+-]+)", open(F.path(twin, "log.txt")).read())
+    cohesion, tensile, phi = float(scene_constants.group(1)) if scene_constants else 29.49e6, 8e6, math.atan(0.6)
+
+    def dmc(xx, yy, xy):
+        return np.sqrt((0.5 * (xx - yy)) ** 2 + xy ** 2) / (cohesion * math.cos(phi) - 0.5 * (xx + yy) * math.sin(phi))
+
+    ratio_dmc = dmc(sxx, syy, sxy) / dmc(sxx0, syy0, sxy0)
+    ratio_i1 = (sxx + syy) / (sxx0 + syy0)
+    x, y = centroid[:, 0] / r0, centroid[:, 1] / r0
+    near = (np.abs(x) < 40) & (np.abs(y) < 5)
+    failed = (dmc(sxx, syy, sxy) >= 1) | (0.5 * (sxx + syy) + np.sqrt((0.5 * (sxx - syy)) ** 2 + sxy ** 2) >= tensile)
+    segments = []
+    if os.path.exists(F.path(damaged, "fractures.csv")):
+        with open(F.path(damaged, "fractures.csv")) as f:
+            segments = [[(float(r["x0"]) / r0, float(r["y0"]) / r0), (float(r["x1"]) / r0, float(r["y1"]) / r0)]
+                        for r in csv.DictReader(f) if float(r["D"]) >= 0.01 and float(r["t_activation"]) <= time]
+    from matplotlib.collections import LineCollection
+    fig, axes = F.plt.subplots(2, 1, figsize=(13, 4.5))
+    for ax, field, label, limits in ((axes[0], ratio_i1, "I_1 / I_1^init", (0.5, 1.5)),
+                                     (axes[1], ratio_dmc, "d_MC / d_MC^init", (0, 2.5))):
+        image = ax.tripcolor(x[near], y[near], field[near], vmin=limits[0], vmax=limits[1], cmap="RdBu_r",
+                             shading="gouraud", rasterized=True)
+        ax.add_collection(LineCollection(segments, colors="k", linewidths=0.3))
+        ax.set_aspect("equal")
+        ax.set_xlim(-40, 40)
+        ax.set_ylim(-5, 5)
+        ax.set_ylabel("y / R_0")
+        fig.colorbar(image, ax=ax, label=label, shrink=0.8)
+    axes[0].set_title(f"{twin} at t = {time * cs / r0:.1f} R_0 / c_s; lines: {damaged}'s fractures by then "
+                      f"({len(segments)})", fontsize=8)
+    axes[1].set_xlabel("x / R_0")
+    rows = []
+    for station in (5, 10, 15, 20, 25, 30, 35):
+        row = [station, time * cs / r0]
+        for side in (1, -1):  # extensional (x y tau0 < 0), compressional
+            m = failed & (np.abs(np.abs(x) - station) <= 1) & (np.sign(-x * y * sxy0) == side)
+            row.append(float(np.abs(y[m]).max()) if m.any() else 0.0)
+        rows.append(row)
+    F.save(fig, "potential_failure", ["x_R0", "t_R0_over_cs", "reach_extensional_R0", "reach_compressional_R0"],
+           rows)
+
+
 def figures(a):
     F = Figures(a.output)
     for draw in (fracture_networks, type_fractions, fracture_density, rose_diagrams, damage_zone, slip_rate_xt,
                  rupture_speed, transition_against_depth, energy_ratio, energy_against_depth, stacked_budget, near_field_spectra,
-                 record_section, high_frequency_with_distance):
+                 record_section, high_frequency_with_distance, potential_failure_area):
         draw(F)
-    F.skip("potential_failure", "needs the visualization output of a scene: contrib/potential_failure.py DIR")
     F.write_readme()
     print(f"case_study: {len(F.drawn)} figures in {F.directory} ({', '.join(F.drawn)}); "
           f"{len(F.missing)} not drawn (figures/README.txt)")

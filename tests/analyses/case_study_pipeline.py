@@ -40,6 +40,7 @@ EXPECTED = {
     "record_section": ["y_R0", "peak_acceleration_m_s2"],
     "transition_against_depth": ["scene", "depth_km", "S", "damage", "transition_right_R0", "transition_left_R0",
                                  "speed_10_20_right_over_cs", "speed_10_20_left_over_cs"],
+    "potential_failure": ["x_R0", "t_R0_over_cs", "reach_extensional_R0", "reach_compressional_R0"],
     "high_frequency_with_distance": ["y_R0", "hf_damage", "lf_damage", "hf_twin", "lf_twin", "hf_ratio",
                                      "lf_ratio"],
 }
