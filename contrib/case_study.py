@@ -688,15 +688,12 @@ def potential_failure_area(F):
     sxx, syy, sxy = sxx0 + ds["stress_xx"], syy0 + ds["stress_yy"], sxy0 + ds["stress_xy"]
     scene_constants = re.search(r"CIIp = ([0-9.e+-]+)", open(F.path(twin, "log.txt")).read())
     cohesion, tensile, phi = float(scene_constants.group(1)) if scene_constants else 29.49e6, 8e6, math.atan(0.6)
-
-    def dmc(xx, yy, xy):
-        return np.sqrt((0.5 * (xx - yy)) ** 2 + xy ** 2) / (cohesion * math.cos(phi) - 0.5 * (xx + yy) * math.sin(phi))
-
-    ratio_dmc = dmc(sxx, syy, sxy) / dmc(sxx0, syy0, sxy0)
+    dmc = potential_failure.closeness_to_failure(sxx, syy, sxy, cohesion, phi)
+    ratio_dmc = dmc / potential_failure.closeness_to_failure(sxx0, syy0, sxy0, cohesion, phi)
     ratio_i1 = (sxx + syy) / (sxx0 + syy0)
     x, y = centroid[:, 0] / r0, centroid[:, 1] / r0
     near = (np.abs(x) < 40) & (np.abs(y) < 5)
-    failed = (dmc(sxx, syy, sxy) >= 1) | (0.5 * (sxx + syy) + np.sqrt((0.5 * (sxx - syy)) ** 2 + sxy ** 2) >= tensile)
+    failed = (dmc >= 1) | (potential_failure.largest_principal(sxx, syy, sxy) >= tensile)
     segments = []
     if os.path.exists(F.path(damaged, "fractures.csv")):
         with open(F.path(damaged, "fractures.csv")) as f:

@@ -62,6 +62,19 @@ def snapshots(directory):
         yield pieces[0][0], centroid, stress
 
 
+def closeness_to_failure(sxx, syy, sxy, cohesion, phi):
+    """d_MC = tau_max / (C cos(phi) - sigma_m sin(phi)) per cell (tension
+    positive; >= 1: an optimally oriented plane fails)."""
+    mean = 0.5 * (sxx + syy)
+    radius = np.sqrt((0.5 * (sxx - syy)) ** 2 + sxy ** 2)
+    return radius / (cohesion * math.cos(phi) - mean * math.sin(phi))
+
+
+def largest_principal(sxx, syy, sxy):
+    """The largest (most tensile) principal stress per cell."""
+    return 0.5 * (sxx + syy) + np.sqrt((0.5 * (sxx - syy)) ** 2 + sxy ** 2)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("output")
@@ -88,10 +101,8 @@ def main():
         sxx = a.sigma0[0] + ds["stress_xx"]
         syy = a.sigma0[1] + ds["stress_yy"]
         sxy = a.sigma0[2] + ds["stress_xy"]
-        mean = 0.5 * (sxx + syy)
-        radius = np.sqrt((0.5 * (sxx - syy)) ** 2 + sxy ** 2)
-        dmc = radius / (a.cohesion * math.cos(phi) - mean * math.sin(phi))
-        tensile = (mean + radius) / a.tensile
+        dmc = closeness_to_failure(sxx, syy, sxy, a.cohesion, phi)
+        tensile = largest_principal(sxx, syy, sxy) / a.tensile
         if initial_dmc is None:
             initial_dmc = float(np.median(dmc))
         failed = (dmc >= 1) | (tensile >= 1)
