@@ -188,8 +188,22 @@ namespace fracas::core
                                   const double       *u,
                                   double             *stress) const
   {
-    for (std::uint32_t c = begin; c < end; ++c)
-      cell_stress(u + 6 * std::size_t(c), c, stress + 3 * std::size_t(c));
+    // (The stress law chosen once per pass, not per cell, and inlined.)
+    const double *grad = data.cells.gradient.data();
+    if (has_cell_stiffness())
+      for (std::size_t c = begin; c < end; ++c)
+        {
+          double e[3];
+          triangle_strain(grad + 6 * c, grad + 6 * c + 3, u + 6 * c, e);
+          voigt_stress(&cell_stiffness[6 * c], e, stress + 3 * c);
+        }
+    else
+      for (std::size_t c = begin; c < end; ++c)
+        {
+          double e[3];
+          triangle_strain(grad + 6 * c, grad + 6 * c + 3, u + 6 * c, e);
+          plane_strain_stress(lambda, mu, e, stress + 3 * c);
+        }
   }
 
   double

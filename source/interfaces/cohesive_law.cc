@@ -10,6 +10,7 @@
 #include <fracas/interfaces/point_law.h>
 #include <fracas/interfaces/tie_release.h>
 #include <fracas/laws/cohesive_point.h>
+#include <fracas/laws/intact_strength.h>
 
 #include <algorithm>
 #include <cmath>
@@ -129,6 +130,8 @@ namespace fracas::interfaces
     add_forces(const ForceInput &input, double *force) override
     {
       cell_stress = input.cell_stress;
+      if (screen)
+        screen_cells();
       PointLaw::add_forces(input, force);
       if (extrinsic && tie_release.shares())
         for (const std::size_t b : tie_release.share())
@@ -254,6 +257,7 @@ namespace fracas::interfaces
       pristine.assign(n, extrinsic ? 0 : 1);
       initialize_extrinsic();
       check_uniform_stress();
+      initialize_screen();
       initialize_quiet_points();
       add_field(Field::damage, &damage);
       add_field(Field::damage_type, &damage_type);
@@ -361,6 +365,25 @@ namespace fracas::interfaces
         return true;
       release(b, dn, ds);
       return false;
+    }
+
+    /// With the screen, a step visits only some interfaces.
+    bool
+    visits_some() const
+    {
+      return screen;
+    }
+
+    /// f(b) for each interface b of the batch released before, or tied with
+    /// a cell the screen did not accept, in increasing b.
+    template <typename F>
+    void
+    for_each_visit(const F &f)
+    {
+      const std::vector<std::uint64_t> &released = tie_release.released_bits();
+      for (std::size_t k = 0; k < candidates.size(); ++k)
+        for (std::uint64_t w = released[k] | candidates[k]; w != 0; w &= w - 1)
+          f(64 * k + std::size_t(__builtin_ctzll(w)));
     }
 
     /**
@@ -682,10 +705,61 @@ namespace fracas::interfaces
                            const double      normal,
                            const double      shear) const
     {
-      const laws::CohesiveParameters &c = parameters(p);
-      return normal >= c.tensile_strength ||
-             std::abs(shear) >=
-               c.shear_strength + c.static_friction * std::max(0.0, -normal);
+      return laws::beyond_intact_strength(parameters(p), normal, shear);
+    }
+
+    /**
+     * The extrinsic insertion's screen, once per step before the point
+     * loop (uniform initial stress and strengths only). A cell whose total
+     * stress sigma0 + sigma reaches the intact strength on no plane
+     * (laws::within_intact_strength_on_every_plane) cannot make an edge
+     * between it and another such cell fail: the accepted set is convex, and
+     * the edge's check takes the mean of the two. So the step visits only
+     * the interfaces released before and the tied ones with a cell not
+     * accepted (for_each_visit()): the same insertions, bit for bit, with
+     * per interface no read at all where the cells are far from failure.
+     */
+    void
+    screen_cells()
+    {
+      std::fill(candidates.begin(), candidates.end(), 0);
+      // (Copies: the loop then reloads nothing per cell.)
+      const laws::CohesiveParameters         c  = per_point.front();
+      const core::InitialStressField::Tensor s0 = uniform_sigma0;
+      const double                          *s  = cell_stress;
+      const std::uint32_t                    n  = setup.data->cells.n_total();
+      for (std::uint32_t k = 0; k < n; ++k)
+        if (!laws::within_intact_strength_on_every_plane(
+              c, s0[0] + s[3 * k], s0[1] + s[3 * k + 1], s0[2] + s[3 * k + 2]))
+          for (std::uint32_t j = cell_offset[k]; j < cell_offset[k + 1]; ++j)
+            candidates[cell_interface[j] / 64] |= std::uint64_t(1)
+                                                  << (cell_interface[j] % 64);
+    }
+
+    /// The screen's index: per cell the batch's interfaces on its edges.
+    void
+    initialize_screen()
+    {
+      screen = extrinsic && uniform_stress && per_point.size() == 1;
+      if (!screen)
+        return;
+      const core::Interfaces &in = setup.data->interfaces;
+      const std::uint32_t     n  = setup.data->cells.n_total();
+      cell_offset.assign(n + 1, 0);
+      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+        {
+          ++cell_offset[in.cell_minus[i] + 1];
+          ++cell_offset[in.cell_plus[i] + 1];
+        }
+      for (std::uint32_t k = 0; k < n; ++k)
+        cell_offset[k + 1] += cell_offset[k];
+      cell_interface.resize(cell_offset[n]);
+      std::vector<std::uint32_t> next(cell_offset.begin(),
+                                      cell_offset.end() - 1);
+      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
+        for (const std::uint32_t k : {in.cell_minus[i], in.cell_plus[i]})
+          cell_interface[next[k]++] = i - setup.batch.begin;
+      candidates.assign((setup.batch.size() + 63) / 64, 0);
     }
 
     /**
@@ -945,11 +1019,18 @@ namespace fracas::interfaces
     // it, per point the jump (opening, slip) at which its springs gave the
     // traction at the insertion, per interface end its cluster and pair in
     // the ties; the cells' stresses of this step.
-    bool                     extrinsic = false;
-    std::vector<double>      offset;
-    const double            *cell_stress = nullptr;
-    TieRelease               tie_release;
-    mutable core::TieSurface tie_surface;
+    bool                extrinsic = false;
+    std::vector<double> offset;
+    const double       *cell_stress = nullptr;
+    // Under a uniform initial stress and strengths, the screen
+    // (screen_cells()): per cell its interfaces in the batch (from
+    // cell_offset[c]), per interface a bit, this step, 1 if a cell of it
+    // could fail.
+    bool                       screen = false;
+    std::vector<std::uint32_t> cell_offset, cell_interface;
+    std::vector<std::uint64_t> candidates;
+    TieRelease                 tie_release;
+    mutable core::TieSurface   tie_surface;
     // The initial stress, if uniform and used by linear_interface().
     bool                             uniform_stress = false;
     core::InitialStressField::Tensor uniform_sigma0 = {{0, 0, 0}};

@@ -41,6 +41,7 @@ namespace fracas::interfaces
     if (!ties)
       throw std::logic_error("Releasable ties without the glue's ties.");
     is_tied.assign(end - begin, 1);
+    released.assign((end - begin + 63) / 64, 0);
     if (data->cells.n_ghost > 0)
       {
         released_edges.assign(data->cells.n_total(), 0.0);
@@ -53,6 +54,7 @@ namespace fracas::interfaces
   TieRelease::release(const std::size_t b)
   {
     is_tied[b] = 0;
+    released[b / 64] |= std::uint64_t(1) << (b % 64);
     flag(b);
     if (slots.empty())
       index_slots();

@@ -110,6 +110,19 @@ namespace fracas::interfaces
     : std::true_type
   {};
 
+  /// Whether a point law may visit only some interfaces of its batch in a
+  /// step: law.visits_some() (this step) and law.for_each_visit(f), which
+  /// calls f(b) in increasing b for each interface b of the batch to visit
+  /// (see run_point_loop).
+  template <typename Law, typename = void>
+  struct has_visits : std::false_type
+  {};
+  template <typename Law>
+  struct has_visits<Law,
+                    std::void_t<decltype(std::declval<Law &>().visits_some())>>
+    : std::true_type
+  {};
+
   /// Whether a law reads the frame's last tractions only for the energy
   /// accounts (Law::tractions_only_for_accounting; default false): without
   /// accounting the loop then does not keep them.
@@ -140,7 +153,10 @@ namespace fracas::interfaces
    * and returns true; else false, having changed nothing. Before that, a
    * law with law.tied_interface(i, b, nx, ny) skips an interface that the
    * glue's ties hold intact (true: no force here); at its failure it
-   * releases the ties and returns false, and the points take over.
+   * releases the ties and returns false, and the points take over. A law
+   * with law.visits_some() may name the interfaces to visit in a step
+   * (law.for_each_visit(), in the batch's order); it must leave out only
+   * interfaces that tied_interface() would skip.
    */
   template <bool energy, typename Law>
   inline void
@@ -153,63 +169,70 @@ namespace fracas::interfaces
                  Law                       &law,
                  energy::PointLedger       *ledger)
   {
-    const core::Interfaces &in = data.interfaces;
-    const unsigned int      nq = points.n_per_interface;
-    for (std::uint32_t i = batch.begin; i < batch.end; ++i)
-      {
-        const std::size_t b       = i - batch.begin;
-        const std::size_t m       = 6 * std::size_t(in.cell_minus[i]),
-                          pl      = 6 * std::size_t(in.cell_plus[i]);
-        const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
-        const double        nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
-        // (A tied interface reads no displacement.)
-        if constexpr (has_tied_interface<Law>::value)
-          if (law.tied_interface(i, b, nx, ny))
-            continue;
-        const double tx = ny, ty = -nx;
-        const double ja[2] = {u[pl + 2 * nodes[2]] - u[m + 2 * nodes[0]],
-                              u[pl + 2 * nodes[2] + 1] -
-                                u[m + 2 * nodes[0] + 1]};
-        const double jb[2] = {u[pl + 2 * nodes[3]] - u[m + 2 * nodes[1]],
-                              u[pl + 2 * nodes[3] + 1] -
-                                u[m + 2 * nodes[1] + 1]};
-        if constexpr (has_linear_interface<Law>::value)
-          if (law.template linear_interface<energy>(
-                i, b, {nodes, nx, ny, ja, jb}, force + m, force + pl))
-            continue;
-        for (unsigned int q = 0; q < nq; ++q)
-          {
-            const std::size_t p  = b * nq + q;
-            const double      s  = points.s[q];
-            const double      jx = (1 - s) * ja[0] + s * jb[0],
-                         jy      = (1 - s) * ja[1] + s * jb[1];
-            energy::WorkIncrement increment;
-            const PointTraction   t = law.template point<energy>(
-              p, b, jx * nx + jy * ny, jx * tx + jy * ty, increment);
-            // The change of traction, on the minus side, in x, y.
-            const double dn = t.normal - frame.sigma_n0[p],
-                         dt = t.shear - frame.tau0[p];
-            const double w  = points.weight[p];
-            const double fx = w * (dn * nx + dt * tx),
-                         fy = w * (dn * ny + dt * ty);
-            if constexpr (energy)
-              account(*ledger, frame, p, increment, w, nx, ny, jx, jy, t);
-            if constexpr (energy ||
-                          !keeps_tractions_for_accounting_only<Law>::value)
-              {
-                frame.normal[p] = t.normal;
-                frame.shear[p]  = t.shear;
-              }
-            force[m + 2 * nodes[0]] += (1 - s) * fx;
-            force[m + 2 * nodes[0] + 1] += (1 - s) * fy;
-            force[m + 2 * nodes[1]] += s * fx;
-            force[m + 2 * nodes[1] + 1] += s * fy;
-            force[pl + 2 * nodes[2]] -= (1 - s) * fx;
-            force[pl + 2 * nodes[2] + 1] -= (1 - s) * fy;
-            force[pl + 2 * nodes[3]] -= s * fx;
-            force[pl + 2 * nodes[3] + 1] -= s * fy;
-          }
-      }
+    const core::Interfaces &in    = data.interfaces;
+    const unsigned int      nq    = points.n_per_interface;
+    const auto              visit = [&](const std::uint32_t i) {
+      const std::size_t b  = i - batch.begin;
+      const std::size_t m  = 6 * std::size_t(in.cell_minus[i]),
+                        pl = 6 * std::size_t(in.cell_plus[i]);
+      const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
+      const double        nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
+      // (A tied interface reads no displacement.)
+      if constexpr (has_tied_interface<Law>::value)
+        if (law.tied_interface(i, b, nx, ny))
+          return;
+      const double tx = ny, ty = -nx;
+      const double ja[2] = {u[pl + 2 * nodes[2]] - u[m + 2 * nodes[0]],
+                            u[pl + 2 * nodes[2] + 1] - u[m + 2 * nodes[0] + 1]};
+      const double jb[2] = {u[pl + 2 * nodes[3]] - u[m + 2 * nodes[1]],
+                            u[pl + 2 * nodes[3] + 1] - u[m + 2 * nodes[1] + 1]};
+      if constexpr (has_linear_interface<Law>::value)
+        if (law.template linear_interface<energy>(
+              i, b, {nodes, nx, ny, ja, jb}, force + m, force + pl))
+          return;
+      for (unsigned int q = 0; q < nq; ++q)
+        {
+          const std::size_t p  = b * nq + q;
+          const double      s  = points.s[q];
+          const double      jx = (1 - s) * ja[0] + s * jb[0],
+                       jy      = (1 - s) * ja[1] + s * jb[1];
+          energy::WorkIncrement increment;
+          const PointTraction   t = law.template point<energy>(
+            p, b, jx * nx + jy * ny, jx * tx + jy * ty, increment);
+          // The change of traction, on the minus side, in x, y.
+          const double dn = t.normal - frame.sigma_n0[p],
+                       dt = t.shear - frame.tau0[p];
+          const double w  = points.weight[p];
+          const double fx = w * (dn * nx + dt * tx),
+                       fy = w * (dn * ny + dt * ty);
+          if constexpr (energy)
+            account(*ledger, frame, p, increment, w, nx, ny, jx, jy, t);
+          if constexpr (energy ||
+                        !keeps_tractions_for_accounting_only<Law>::value)
+            {
+              frame.normal[p] = t.normal;
+              frame.shear[p]  = t.shear;
+            }
+          force[m + 2 * nodes[0]] += (1 - s) * fx;
+          force[m + 2 * nodes[0] + 1] += (1 - s) * fy;
+          force[m + 2 * nodes[1]] += s * fx;
+          force[m + 2 * nodes[1] + 1] += s * fy;
+          force[pl + 2 * nodes[2]] -= (1 - s) * fx;
+          force[pl + 2 * nodes[2] + 1] -= (1 - s) * fy;
+          force[pl + 2 * nodes[3]] -= s * fx;
+          force[pl + 2 * nodes[3] + 1] -= s * fy;
+        }
+    };
+    if constexpr (has_visits<Law>::value)
+      if (law.visits_some())
+        law.for_each_visit(
+          [&](const std::size_t b) { visit(batch.begin + std::uint32_t(b)); });
+      else
+        for (std::uint32_t i = batch.begin; i < batch.end; ++i)
+          visit(i);
+    else
+      for (std::uint32_t i = batch.begin; i < batch.end; ++i)
+        visit(i);
     frame.started = true;
     if constexpr (energy)
       ledger->finish_evaluation();

@@ -44,6 +44,14 @@ namespace fracas::interfaces
       return is_tied[b];
     }
 
+    /// Per interface of the batch a bit, 1 once released (bit b % 64 of
+    /// word b / 64).
+    const std::vector<std::uint64_t> &
+    released_bits() const
+    {
+      return released;
+    }
+
     /// Interface b (of the batch) failed: its ends' pairs are released
     /// (those of a held cluster stay) and its edge is flagged.
     void
@@ -103,11 +111,12 @@ namespace fracas::interfaces
       bool                released = false;
     };
 
-    const core::OfflineData  *data  = nullptr;
-    core::NodeTies           *ties  = nullptr;
-    std::uint32_t             begin = 0, end = 0;
-    std::vector<std::uint8_t> is_tied;
-    std::vector<Slot>         slots; ///< 2 per interface (empty: not found yet)
+    const core::OfflineData   *data  = nullptr;
+    core::NodeTies            *ties  = nullptr;
+    std::uint32_t              begin = 0, end = 0;
+    std::vector<std::uint8_t>  is_tied;
+    std::vector<std::uint64_t> released; ///< is_tied's complement, as bits
+    std::vector<Slot> slots; ///< 2 per interface (empty: not found yet)
     // Several ranks: per cell the bits of its released edges (1 << the
     // node opposite), their exchange, the edges between two ghosts, the
     // batch's interfaces with a ghost cell (interface, ghost, bit).
