@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -723,17 +724,40 @@ namespace fracas::interfaces
     screen_cells()
     {
       std::fill(candidates.begin(), candidates.end(), 0);
-      // (Copies: the loop then reloads nothing per cell.)
+      const std::uint32_t n = setup.data->cells.n_total();
+      refused.resize(n + 8, 0);
+      flag_refused_cells(cell_stress, refused.data(), n);
+      // (Eight cells per read: most words are zero.)
+      for (std::uint32_t k = 0; k < n; k += 8)
+        {
+          std::uint64_t word;
+          std::memcpy(&word, &refused[k], 8);
+          if (word == 0)
+            continue;
+          for (std::uint32_t c = k; c < std::min(k + 8, n); ++c)
+            if (refused[c])
+              for (std::uint32_t j = cell_offset[c]; j < cell_offset[c + 1];
+                   ++j)
+                candidates[cell_interface[j] / 64] |=
+                  std::uint64_t(1) << (cell_interface[j] % 64);
+        }
+    }
+
+    /// Per cell 1 if the screen does not accept its total stress, without
+    /// a branch (the compiler vectorises it).
+    void
+    flag_refused_cells(const double *__restrict stress,
+                       std::uint8_t *__restrict flags,
+                       const std::uint32_t n) const
+    {
       const laws::CohesiveParameters         c  = per_point.front();
       const core::InitialStressField::Tensor s0 = uniform_sigma0;
-      const double                          *s  = cell_stress;
-      const std::uint32_t                    n  = setup.data->cells.n_total();
       for (std::uint32_t k = 0; k < n; ++k)
-        if (!laws::within_intact_strength_on_every_plane(
-              c, s0[0] + s[3 * k], s0[1] + s[3 * k + 1], s0[2] + s[3 * k + 2]))
-          for (std::uint32_t j = cell_offset[k]; j < cell_offset[k + 1]; ++j)
-            candidates[cell_interface[j] / 64] |= std::uint64_t(1)
-                                                  << (cell_interface[j] % 64);
+        flags[k] = !laws::within_intact_strength_on_every_plane(
+          c,
+          s0[0] + stress[3 * k],
+          s0[1] + stress[3 * k + 1],
+          s0[2] + stress[3 * k + 2]);
     }
 
     /// The screen's index: per cell the batch's interfaces on its edges.
@@ -1029,6 +1053,7 @@ namespace fracas::interfaces
     bool                       screen = false;
     std::vector<std::uint32_t> cell_offset, cell_interface;
     std::vector<std::uint64_t> candidates;
+    std::vector<std::uint8_t>  refused; ///< per cell, this step (8 spare)
     TieRelease                 tie_release;
     mutable core::TieSurface   tie_surface;
     // The initial stress, if uniform and used by linear_interface().
