@@ -219,6 +219,12 @@ namespace fracas::interfaces
       // its state and the frame's tractions.)
       const std::size_t point_bytes =
         1 + (uniform_stress ? 0 : 2 * 8) + (dashpot_on ? 4 * 8 : 0);
+      if (screen)
+        // The screen: per cell its stress and its flag; per interface two
+        // bits (released, candidate). (The interfaces it visits, as many as
+        // have failed or have a refused cell, are not counted.)
+        return std::size_t(setup.data->cells.n_total()) * (3 * 8 + 1) +
+               std::size_t(setup.batch.size()) / 4;
       if (extrinsic)
         // A tied interface: cells, normal, both cells' stresses, its flag,
         // the points' initial tractions unless uniform.

@@ -169,12 +169,15 @@ namespace fracas::interfaces
                  Law                       &law,
                  energy::PointLedger       *ledger)
   {
-    const core::Interfaces &in    = data.interfaces;
-    const unsigned int      nq    = points.n_per_interface;
-    const auto              visit = [&](const std::uint32_t i) {
-      const std::size_t b  = i - batch.begin;
-      const std::size_t m  = 6 * std::size_t(in.cell_minus[i]),
-                        pl = 6 * std::size_t(in.cell_plus[i]);
+    const core::Interfaces &in = data.interfaces;
+    const unsigned int      nq = points.n_per_interface;
+    // (Always inlined: with two call sites GCC called it, and the
+    // intrinsic law's couplings ran 1.2 x slower.)
+    const auto visit = [&](const std::uint32_t i) __attribute__((always_inline))
+    {
+      const std::size_t b       = i - batch.begin;
+      const std::size_t m       = 6 * std::size_t(in.cell_minus[i]),
+                        pl      = 6 * std::size_t(in.cell_plus[i]);
       const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
       const double        nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
       // (A tied interface reads no displacement.)
