@@ -13,14 +13,11 @@ using namespace fracas::laws;
 
 namespace
 {
+  /// The law's defaults: C_I^p = 8 MPa, C_II^p = 29.5 MPa, f_s = 0.6.
   CohesiveParameters
   strengths()
   {
-    CohesiveParameters c;
-    c.tensile_strength = 8e6;
-    c.shear_strength   = 29.5e6;
-    c.static_friction  = 0.6;
-    return c;
+    return CohesiveParameters();
   }
 
   /// The largest of the criterion's two margins over planes at 0.05 degree
