@@ -731,7 +731,6 @@ namespace fracas::interfaces
     {
       std::fill(candidates.begin(), candidates.end(), 0);
       const std::uint32_t n = setup.data->cells.n_total();
-      refused.resize(n + 8, 0);
       flag_refused_cells(cell_stress, refused.data(), n);
       // (Eight cells per read: most words are zero.)
       for (std::uint32_t k = 0; k < n; k += 8)
@@ -742,10 +741,10 @@ namespace fracas::interfaces
             continue;
           for (std::uint32_t c = k; c < std::min(k + 8, n); ++c)
             if (refused[c])
-              for (std::uint32_t j = cell_offset[c]; j < cell_offset[c + 1];
-                   ++j)
-                candidates[cell_interface[j] / 64] |=
-                  std::uint64_t(1) << (cell_interface[j] % 64);
+              for (unsigned int e = 0; e < 3; ++e)
+                if (const std::uint32_t b = cell_interface[3 * c + e];
+                    b != no_interface)
+                  candidates[b / 64] |= std::uint64_t(1) << (b % 64);
         }
     }
 
@@ -766,7 +765,8 @@ namespace fracas::interfaces
           s0[2] + stress[3 * k + 2]);
     }
 
-    /// The screen's index: per cell the batch's interfaces on its edges.
+    /// The screen's index: per cell the batch's interfaces on its (at most
+    /// three) edges.
     void
     initialize_screen()
     {
@@ -775,20 +775,13 @@ namespace fracas::interfaces
         return;
       const core::Interfaces &in = setup.data->interfaces;
       const std::uint32_t     n  = setup.data->cells.n_total();
-      cell_offset.assign(n + 1, 0);
+      cell_interface.assign(3 * std::size_t(n), no_interface);
       for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
-        {
-          ++cell_offset[in.cell_minus[i] + 1];
-          ++cell_offset[in.cell_plus[i] + 1];
-        }
-      for (std::uint32_t k = 0; k < n; ++k)
-        cell_offset[k + 1] += cell_offset[k];
-      cell_interface.resize(cell_offset[n]);
-      std::vector<std::uint32_t> next(cell_offset.begin(),
-                                      cell_offset.end() - 1);
-      for (std::uint32_t i = setup.batch.begin; i < setup.batch.end; ++i)
-        for (const std::uint32_t k : {in.cell_minus[i], in.cell_plus[i]})
-          cell_interface[next[k]++] = i - setup.batch.begin;
+        for (const std::uint32_t c : {in.cell_minus[i], in.cell_plus[i]})
+          *std::find(&cell_interface[3 * std::size_t(c)],
+                     &cell_interface[3 * std::size_t(c)] + 2,
+                     no_interface) = i - setup.batch.begin;
+      refused.assign(n + 8, 0);
       candidates.assign((setup.batch.size() + 63) / 64, 0);
     }
 
@@ -1053,15 +1046,16 @@ namespace fracas::interfaces
     std::vector<double> offset;
     const double       *cell_stress = nullptr;
     // Under a uniform initial stress and strengths, the screen
-    // (screen_cells()): per cell its interfaces in the batch (from
-    // cell_offset[c]), per interface a bit, this step, 1 if a cell of it
-    // could fail.
-    bool                       screen = false;
-    std::vector<std::uint32_t> cell_offset, cell_interface;
-    std::vector<std::uint64_t> candidates;
-    std::vector<std::uint8_t>  refused; ///< per cell, this step (8 spare)
-    TieRelease                 tie_release;
-    mutable core::TieSurface   tie_surface;
+    // (screen_cells()): per cell its interfaces in the batch (3 slots,
+    // no_interface where an edge has none), per interface a bit, this step,
+    // 1 if a cell of it could fail.
+    static constexpr std::uint32_t no_interface = ~std::uint32_t(0);
+    bool                           screen       = false;
+    std::vector<std::uint32_t>     cell_interface;
+    std::vector<std::uint64_t>     candidates;
+    std::vector<std::uint8_t>      refused; ///< per cell, this step (8 spare)
+    TieRelease                     tie_release;
+    mutable core::TieSurface       tie_surface;
     // The initial stress, if uniform and used by linear_interface().
     bool                             uniform_stress = false;
     core::InitialStressField::Tensor uniform_sigma0 = {{0, 0, 0}};
