@@ -1,5 +1,6 @@
 #include <fracas/core/constant_strain.h>
 #include <fracas/core/elastic_operator.h>
+#include <fracas/core/simd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -90,6 +91,91 @@ namespace fracas::core
       plane_strain_stress(lambda, mu, e, stress);
   }
 
+  template <typename T, bool damped, bool account, bool own_stiffness>
+  void
+  ElasticOperator::advance_batch(const std::uint32_t c,
+                                 const double        dt,
+                                 const double       *inverse_mass,
+                                 double             *u,
+                                 double             *v,
+                                 double             *f,
+                                 double             *dissipation) const
+  {
+    using simd::load;
+    using simd::load_cells;
+    using simd::store;
+    using simd::store_cells;
+    const std::size_t first = 6 * std::size_t(c);
+    T                 gx[3], gy[3], uc[6], vc[6], fc[6];
+    {
+      T g[6];
+      load_cells<T, 6>(data.cells.gradient.data() + first, g);
+      for (unsigned int i = 0; i < 3; ++i)
+        {
+          gx[i] = g[i];
+          gy[i] = g[3 + i];
+        }
+    }
+    load_cells<T, 6>(u + first, uc);
+    load_cells<T, 6>(v + first, vc);
+    load_cells<T, 6>(f + first, fc);
+    // Leapfrog energy identity: the work of the viscous forces over
+    // [t_n, t_n+1] is dt/2 (G_n + G_n+1) . v_n+1/2, G_n from v_n-1/2 (in f)
+    // and G_n+1 from v_n+1/2.
+    T rate_old[3] = {0, 0, 0};
+    if constexpr (damped && account)
+      triangle_strain(gx, gy, vc, rate_old);
+    const T step_over_mass = dt * load<T>(inverse_mass + c, 1);
+    for (unsigned int k = 0; k < 6; ++k)
+      {
+        vc[k] += step_over_mass * fc[k];
+        uc[k] += dt * vc[k];
+      }
+    T e[3];
+    triangle_strain(gx, gy, uc, e);
+    T s[3];
+    if constexpr (own_stiffness)
+      {
+        T C[6];
+        load_cells<T, 6>(&cell_stiffness[first], C);
+        voigt_stress(C, e, s);
+      }
+    else
+      plane_strain_stress(lambda, mu, e, s);
+    const T a = load<T>(data.cells.area.data() + c, 1);
+    if constexpr (damped)
+      {
+        // Viscous stress eta * sym(grad v): eta (edot_xx, edot_yy,
+        // gammadot_xy / 2).
+        T rate[3];
+        triangle_strain(gx, gy, vc, rate);
+        const T volumetric =
+          load<T>(&viscosity_lambda[c], 1) * (rate[0] + rate[1]);
+        const T eta   = load<T>(&viscosity_mu[c], 1);
+        const T sv[3] = {volumetric + 2 * eta * rate[0],
+                         volumetric + 2 * eta * rate[1],
+                         eta * rate[2]};
+        for (unsigned int k = 0; k < 3; ++k)
+          s[k] += sv[k];
+        if constexpr (account)
+          store(load<T>(dissipation + c, 1) +
+                  0.5 * dt * a *
+                    ((rate_old[0] + rate[0]) * sv[0] +
+                     (rate_old[1] + rate[1]) * sv[1] +
+                     (rate_old[2] + rate[2]) * sv[2]),
+                dissipation + c,
+                1);
+      }
+    for (unsigned int i = 0; i < 3; ++i)
+      {
+        fc[2 * i]     = -a * (s[0] * gx[i] + s[2] * gy[i]);
+        fc[2 * i + 1] = -a * (s[2] * gx[i] + s[1] * gy[i]);
+      }
+    store_cells<T, 6>(uc, u + first);
+    store_cells<T, 6>(vc, v + first);
+    store_cells<T, 6>(fc, f + first);
+  }
+
   template <bool damped, bool account, bool own_stiffness>
   void
   ElasticOperator::cell_loop(const std::uint32_t begin,
@@ -101,59 +187,15 @@ namespace fracas::core
                              double             *f,
                              double             *dissipation) const
   {
-    const double *area = data.cells.area.data();
-    const double *grad = data.cells.gradient.data();
-    for (std::uint32_t c = begin; c < end; ++c)
-      {
-        double *uc = u + 6 * std::size_t(c), *vc = v + 6 * std::size_t(c),
-               *fc       = f + 6 * std::size_t(c);
-        const double *gx = grad + 6 * std::size_t(c);
-        const double *gy = gx + 3;
-        // Leapfrog energy identity: the work of the viscous forces over
-        // [t_n, t_n+1] is dt/2 (G_n + G_n+1) . v_n+1/2, G_n from v_n-1/2 (in f)
-        // and G_n+1 from v_n+1/2.
-        double rate_old[3] = {0, 0, 0};
-        if constexpr (damped && account)
-          triangle_strain(gx, gy, vc, rate_old);
-        const double step_over_mass = dt * inverse_mass[c];
-        for (unsigned int k = 0; k < 6; ++k)
-          {
-            vc[k] += step_over_mass * fc[k];
-            uc[k] += dt * vc[k];
-          }
-        double e[3];
-        triangle_strain(gx, gy, uc, e);
-        double s[3];
-        if constexpr (own_stiffness)
-          voigt_stress(&cell_stiffness[6 * std::size_t(c)], e, s);
-        else
-          plane_strain_stress(lambda, mu, e, s);
-        if constexpr (damped)
-          {
-            // Viscous stress eta * sym(grad v): eta (edot_xx, edot_yy,
-            // gammadot_xy / 2).
-            double rate[3];
-            triangle_strain(gx, gy, vc, rate);
-            const double volumetric = viscosity_lambda[c] * (rate[0] + rate[1]);
-            const double eta        = viscosity_mu[c];
-            const double sv[3]      = {volumetric + 2 * eta * rate[0],
-                                       volumetric + 2 * eta * rate[1],
-                                       eta * rate[2]};
-            for (unsigned int k = 0; k < 3; ++k)
-              s[k] += sv[k];
-            if constexpr (account)
-              dissipation[c] += 0.5 * dt * area[c] *
-                                ((rate_old[0] + rate[0]) * sv[0] +
-                                 (rate_old[1] + rate[1]) * sv[1] +
-                                 (rate_old[2] + rate[2]) * sv[2]);
-          }
-        const double a = area[c];
-        for (unsigned int i = 0; i < 3; ++i)
-          {
-            fc[2 * i]     = -a * (s[0] * gx[i] + s[2] * gy[i]);
-            fc[2 * i + 1] = -a * (s[2] * gx[i] + s[1] * gy[i]);
-          }
-      }
+    // simd::width cells at a time, then the rest one by one: the same
+    // arithmetic per cell either way.
+    std::uint32_t c = begin;
+    for (; c + simd::width <= end; c += simd::width)
+      advance_batch<simd::batch, damped, account, own_stiffness>(
+        c, dt, inverse_mass, u, v, f, dissipation);
+    for (; c < end; ++c)
+      advance_batch<double, damped, account, own_stiffness>(
+        c, dt, inverse_mass, u, v, f, dissipation);
   }
 
   void
@@ -182,28 +224,47 @@ namespace fracas::core
     return dissipation ? run(yes(), yes()) : run(yes(), no());
   }
 
+  template <typename T, bool own_stiffness>
+  void
+  ElasticOperator::stress_batch(const std::uint32_t c,
+                                const double       *u,
+                                double             *stress) const
+  {
+    const std::size_t first = 6 * std::size_t(c);
+    T                 g[6], uc[6], e[3], s[3];
+    simd::load_cells<T, 6>(data.cells.gradient.data() + first, g);
+    simd::load_cells<T, 6>(u + first, uc);
+    triangle_strain(g, g + 3, uc, e);
+    if constexpr (own_stiffness)
+      {
+        T C[6];
+        simd::load_cells<T, 6>(&cell_stiffness[first], C);
+        voigt_stress(C, e, s);
+      }
+    else
+      plane_strain_stress(lambda, mu, e, s);
+    simd::store_cells<T, 3>(s, stress + 3 * std::size_t(c));
+  }
+
   void
   ElasticOperator::compute_stress(const std::uint32_t begin,
                                   const std::uint32_t end,
                                   const double       *u,
                                   double             *stress) const
   {
-    // (The stress law chosen once per pass, not per cell, and inlined.)
-    const double *grad = data.cells.gradient.data();
+    // The stress law chosen once per pass, simd::width cells at a time.
+    const auto run = [&](auto own_stiffness) {
+      constexpr bool own = decltype(own_stiffness)::value;
+      std::uint32_t  c   = begin;
+      for (; c + simd::width <= end; c += simd::width)
+        stress_batch<simd::batch, own>(c, u, stress);
+      for (; c < end; ++c)
+        stress_batch<double, own>(c, u, stress);
+    };
     if (has_cell_stiffness())
-      for (std::size_t c = begin; c < end; ++c)
-        {
-          double e[3];
-          triangle_strain(grad + 6 * c, grad + 6 * c + 3, u + 6 * c, e);
-          voigt_stress(&cell_stiffness[6 * c], e, stress + 3 * c);
-        }
+      run(std::true_type());
     else
-      for (std::size_t c = begin; c < end; ++c)
-        {
-          double e[3];
-          triangle_strain(grad + 6 * c, grad + 6 * c + 3, u + 6 * c, e);
-          plane_strain_stress(lambda, mu, e, stress + 3 * c);
-        }
+      run(std::false_type());
   }
 
   double

@@ -3,6 +3,7 @@
 #include <fracas/core/node_ties.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -28,6 +29,9 @@ namespace fracas::core
     const std::vector<std::pair<std::uint32_t, std::uint32_t>> &pairs,
     const std::vector<double>                                  &node_mass)
   {
+    if (2 * n_nodes > std::numeric_limits<std::uint32_t>::max())
+      throw std::length_error(
+        "More node copies than the ties index (2^31 / 3 cells per rank).");
     std::vector<std::uint32_t> parent(n_nodes);
     std::iota(parent.begin(), parent.end(), 0u);
     for (const auto &[a, b] : pairs)
@@ -87,7 +91,7 @@ namespace fracas::core
       if (cluster[j] >= 0)
         {
           const std::uint32_t k = next[cluster[j]]++;
-          ties.dof[k]           = 2 * std::size_t(j);
+          ties.dof[k]           = 2 * j;
           ties.mass[k]          = node_mass[j];
           ties.total_mass[cluster[j]] += node_mass[j];
         }
@@ -178,9 +182,9 @@ namespace fracas::core
         for (std::uint32_t k = ties.begin[c]; k < ties.begin[c + 1]; ++k)
           order.emplace_back(key[ties.dof[k] / 2], k);
         std::sort(order.begin(), order.end());
-        std::vector<std::size_t>  dof;
-        std::vector<double>       mass;
-        std::vector<std::uint8_t> component;
+        std::vector<std::uint32_t> dof;
+        std::vector<double>        mass;
+        std::vector<std::uint8_t>  component;
         for (const auto &entry : order)
           {
             dof.push_back(ties.dof[entry.second]);

@@ -133,7 +133,7 @@ namespace fracas::interfaces
     std::size_t
     streamed_bytes() const override
     {
-      return ties.dof.size() * (sizeof(std::size_t) + sizeof(double)) +
+      return ties.dof.size() * (sizeof(std::uint32_t) + sizeof(double)) +
              ties.total_mass.size() * (sizeof(double) + sizeof(std::uint32_t));
     }
 

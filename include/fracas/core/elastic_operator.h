@@ -121,6 +121,24 @@ namespace fracas::core
     }
 
   private:
+    /// advance_cells() on cell c, or on the batch of simd::width cells
+    /// from c (T = simd::batch).
+    template <typename T, bool damped, bool account, bool own_stiffness>
+    void
+    advance_batch(std::uint32_t c,
+                  double        dt,
+                  const double *inverse_mass,
+                  double       *u,
+                  double       *v,
+                  double       *f,
+                  double       *dissipation) const;
+
+    /// compute_stress() on cell c, or on the batch of simd::width cells
+    /// from c.
+    template <typename T, bool own_stiffness>
+    void
+    stress_batch(std::uint32_t c, const double *u, double *stress) const;
+
     template <bool damped, bool account, bool own_stiffness>
     void
     cell_loop(std::uint32_t begin,

@@ -2,6 +2,7 @@
 #define fracas_core_node_ties_h
 
 #include <fracas/core/offline_data.h>
+#include <fracas/core/simd.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -23,7 +24,7 @@ namespace fracas::core
     /// Copies of cluster c: [begin[c], begin[c + 1]).
     std::vector<std::uint32_t> begin;
     /// The copy's first dof (6 per cell: 2 per node).
-    std::vector<std::size_t> dof;
+    std::vector<std::uint32_t> dof;
     /// The copy's nodal mass [kg/m] and the cluster's sum of them.
     std::vector<double> mass, total_mass;
     /// The copy's global key (sort_copies(); empty before).
@@ -88,22 +89,28 @@ namespace fracas::core
               equalize_components(c, force);
               continue;
             }
-          double fx = 0, fy = 0;
+          // x and y in one register, the same sums as one by one. The
+          // copies of later clusters are fetched ahead: the loop waits on
+          // their scattered cells otherwise. (Measured slower: loops of a
+          // fixed length, 8 slots masked, against the varying cluster size.)
+          simd::xy sum = {0, 0};
           for (std::uint32_t k = begin[c]; k < begin[c + 1]; ++k)
             {
-              fx += force[dof[k]];
-              fy += force[dof[k] + 1];
+              if (k + prefetch_distance < dof.size())
+                __builtin_prefetch(force + dof[k + prefetch_distance], 1);
+              sum += simd::load_xy(force + dof[k]);
             }
-          const double ax = fx / total_mass[c], ay = fy / total_mass[c];
+          const simd::xy a = sum / total_mass[c];
           if (!inside.empty())
-            record_inside_tie_force(c, ax, ay, force);
+            record_inside_tie_force(c, a[0], a[1], force);
           for (std::uint32_t k = begin[c]; k < begin[c + 1]; ++k)
-            {
-              force[dof[k]]     = mass[k] * ax;
-              force[dof[k] + 1] = mass[k] * ay;
-            }
+            simd::store_xy(mass[k] * a, force + dof[k]);
         }
     }
+
+    /// Copies ahead whose forces equalize() prefetches (measured best of
+    /// 24, 48, 96, 160 on the case study's 2 km damage scene).
+    static constexpr std::uint32_t prefetch_distance = 96;
 
   private:
     /// equalize() of a cluster of several components (held clusters, the
