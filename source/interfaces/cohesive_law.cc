@@ -757,12 +757,14 @@ namespace fracas::interfaces
     {
       const laws::CohesiveParameters         c  = per_point.front();
       const core::InitialStressField::Tensor s0 = uniform_sigma0;
+      // (In single precision, four cells per register, with the float
+      // screen's wider margin: it accepts only what the double one does.)
       for (std::uint32_t k = 0; k < n; ++k)
-        flags[k] = !laws::within_intact_strength_on_every_plane(
+        flags[k] = !laws::within_intact_strength_on_every_plane<float>(
           c,
-          s0[0] + stress[3 * k],
-          s0[1] + stress[3 * k + 1],
-          s0[2] + stress[3 * k + 2]);
+          float(s0[0] + stress[3 * k]),
+          float(s0[1] + stress[3 * k + 1]),
+          float(s0[2] + stress[3 * k + 2]));
     }
 
     /// The screen's index: per cell the batch's interfaces on its (at most

@@ -159,3 +159,47 @@ TEST(IntactStrength, DepthModelsInitialStressIsAccepted)
         << depth;
     }
 }
+
+TEST(IntactStrength, SinglePrecisionScreenAcceptsOnlyWhatTheDoubleOneDoes)
+{
+  // The float screen (the extrinsic insertion's per-cell pass) inside the
+  // double one, also within 1e-9 to 1e-4 of the boundary, where rounding
+  // decides.
+  const CohesiveParameters               c = strengths();
+  std::mt19937                           random(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int                                    accepted = 0, near_boundary = 0;
+  for (int n = 0; n < 20000; ++n)
+    {
+      Stress s = random_stress(random);
+      // Half the samples pulled onto the double screen's boundary along
+      // the ray from zero stress (accepted) by bisection, then nudged.
+      if (n % 2)
+        {
+          double lo = 0, hi = 1;
+          for (int k = 0; k < 60; ++k)
+            {
+              const double t = 0.5 * (lo + hi);
+              (within_intact_strength_on_every_plane(
+                 c, t * s.xx, t * s.yy, t * s.xy) ?
+                 lo :
+                 hi)         = t;
+            }
+          // Nudged by 1e-9 to 1e-4 relative, log-uniform, either way.
+          const double nudge = std::pow(10.0, -6.5 + 2.5 * unit(random));
+          const double t     = lo * (1 + (unit(random) < 0 ? -nudge : nudge));
+          s                  = {t * s.xx, t * s.yy, t * s.xy};
+          ++near_boundary;
+        }
+      if (within_intact_strength_on_every_plane<float>(
+            c, float(s.xx), float(s.yy), float(s.xy)))
+        {
+          ++accepted;
+          EXPECT_TRUE(
+            within_intact_strength_on_every_plane(c, s.xx, s.yy, s.xy))
+            << s.xx << " " << s.yy << " " << s.xy;
+        }
+    }
+  EXPECT_GT(accepted, 2000);
+  EXPECT_EQ(near_boundary, 10000);
+}

@@ -39,23 +39,33 @@ namespace fracas::laws
    * norm, m and the margin are linear or convex), so the mean of two
    * accepted stresses is accepted too: an edge between two accepted cells,
    * whose check takes the mean of their stresses, cannot fail.
+   *
+   * Real = float evaluates it in single precision (twice the lanes of a
+   * vector register) with a margin of 1e-5 instead: far above float's
+   * rounding of these few operations (a few 6e-8 of the scale), so it
+   * accepts only stresses that the double test with a margin of 0.9e-5
+   * accepts, a convex set inside the strength.
    */
+  template <typename Real = double>
   inline bool
   within_intact_strength_on_every_plane(const CohesiveParameters &c,
-                                        const double              sxx,
-                                        const double              syy,
-                                        const double              sxy)
+                                        const Real                sxx,
+                                        const Real                syy,
+                                        const Real                sxy)
   {
-    const double m = 0.5 * (sxx + syy), d = 0.5 * (sxx - syy);
-    const double radius_squared = d * d + sxy * sxy;
-    const double f              = c.static_friction;
-    const double margin =
-      1e-9 * (std::abs(sxx) + std::abs(syy) + std::abs(sxy) +
-              std::abs(c.tensile_strength) + std::abs(c.shear_strength));
+    const Real relative_margin = sizeof(Real) < sizeof(double) ? 1e-5 : 1e-9;
+    const Real tensile         = Real(c.tensile_strength),
+               shear           = Real(c.shear_strength);
+    const Real m = Real(0.5) * (sxx + syy), d = Real(0.5) * (sxx - syy);
+    const Real radius_squared = d * d + sxy * sxy;
+    const Real f              = Real(c.static_friction);
+    const Real margin =
+      relative_margin * (std::abs(sxx) + std::abs(syy) + std::abs(sxy) +
+                         std::abs(tensile) + std::abs(shear));
     // (Squared, without a root: both sides are positive where it counts;
     // & rather than &&, so that a loop over cells has no branch.)
-    const double tensile_gap = c.tensile_strength - m - margin;
-    const double shear_gap   = c.shear_strength - f * m - (1 + f) * margin;
+    const Real tensile_gap = tensile - m - margin;
+    const Real shear_gap   = shear - f * m - (1 + f) * margin;
     return (tensile_gap > 0) & (shear_gap > 0) &
            (radius_squared < tensile_gap * tensile_gap) &
            (radius_squared * (1 + f * f) < shear_gap * shear_gap);
