@@ -92,15 +92,11 @@ namespace fracas::core
   }
 
   template <typename T, bool damped, bool account, bool own_stiffness>
-  void
-  ElasticOperator::advance_batch(const std::uint32_t c,
-                                 const double        dt,
-                                 const double       *inverse_mass,
-                                 double             *u,
-                                 double             *v,
-                                 double             *f,
-                                 double             *dissipation) const
+  inline void
+  ElasticOperator::advance_batch(const std::uint32_t c, const Pass &pass) const
   {
+    const double  dt = pass.dt;
+    double *const u = pass.u, *const v = pass.v, *const f = pass.f;
     using simd::load;
     using simd::load_cells;
     using simd::store;
@@ -125,7 +121,7 @@ namespace fracas::core
     T rate_old[3] = {0, 0, 0};
     if constexpr (damped && account)
       triangle_strain(gx, gy, vc, rate_old);
-    const T step_over_mass = dt * load<T>(inverse_mass + c, 1);
+    const T step_over_mass = dt * load<T>(pass.inverse_mass + c, 1);
     for (unsigned int k = 0; k < 6; ++k)
       {
         vc[k] += step_over_mass * fc[k];
@@ -158,12 +154,12 @@ namespace fracas::core
         for (unsigned int k = 0; k < 3; ++k)
           s[k] += sv[k];
         if constexpr (account)
-          store(load<T>(dissipation + c, 1) +
+          store(load<T>(pass.dissipation + c, 1) +
                   0.5 * dt * a *
                     ((rate_old[0] + rate[0]) * sv[0] +
                      (rate_old[1] + rate[1]) * sv[1] +
                      (rate_old[2] + rate[2]) * sv[2]),
-                dissipation + c,
+                pass.dissipation + c,
                 1);
       }
     for (unsigned int i = 0; i < 3; ++i)
@@ -180,22 +176,15 @@ namespace fracas::core
   void
   ElasticOperator::cell_loop(const std::uint32_t begin,
                              const std::uint32_t end,
-                             const double        dt,
-                             const double       *inverse_mass,
-                             double             *u,
-                             double             *v,
-                             double             *f,
-                             double             *dissipation) const
+                             const Pass         &pass) const
   {
     // simd::width cells at a time, then the rest one by one: the same
     // arithmetic per cell either way.
     std::uint32_t c = begin;
     for (; c + simd::width <= end; c += simd::width)
-      advance_batch<simd::batch, damped, account, own_stiffness>(
-        c, dt, inverse_mass, u, v, f, dissipation);
+      advance_batch<simd::batch, damped, account, own_stiffness>(c, pass);
     for (; c < end; ++c)
-      advance_batch<double, damped, account, own_stiffness>(
-        c, dt, inverse_mass, u, v, f, dissipation);
+      advance_batch<double, damped, account, own_stiffness>(c, pass);
   }
 
   void
@@ -211,11 +200,10 @@ namespace fracas::core
     const auto run = [&](auto damped, auto accounted) -> void {
       constexpr bool d = decltype(damped)::value,
                      a = decltype(accounted)::value;
+      const Pass pass{dt, inverse_mass, u, v, f, dissipation};
       if (has_cell_stiffness())
-        return cell_loop<d, a, true>(
-          begin, end, dt, inverse_mass, u, v, f, dissipation);
-      return cell_loop<d, a, false>(
-        begin, end, dt, inverse_mass, u, v, f, dissipation);
+        return cell_loop<d, a, true>(begin, end, pass);
+      return cell_loop<d, a, false>(begin, end, pass);
     };
     using yes = std::true_type;
     using no  = std::false_type;

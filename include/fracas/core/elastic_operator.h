@@ -121,17 +121,20 @@ namespace fracas::core
     }
 
   private:
+    /// advance_cells()'s step and arrays.
+    struct Pass
+    {
+      double        dt;
+      const double *inverse_mass;
+      double       *u, *v, *f, *dissipation;
+    };
+
     /// advance_cells() on cell c, or on the batch of simd::width cells
-    /// from c (T = simd::batch).
+    /// from c (T = simd::batch). Forced inline: as a call per batch the
+    /// pass ran about 4 % slower.
     template <typename T, bool damped, bool account, bool own_stiffness>
-    void
-    advance_batch(std::uint32_t c,
-                  double        dt,
-                  const double *inverse_mass,
-                  double       *u,
-                  double       *v,
-                  double       *f,
-                  double       *dissipation) const;
+    __attribute__((always_inline)) void
+    advance_batch(std::uint32_t c, const Pass &pass) const;
 
     /// compute_stress() on cell c, or on the batch of simd::width cells
     /// from c.
@@ -141,14 +144,7 @@ namespace fracas::core
 
     template <bool damped, bool account, bool own_stiffness>
     void
-    cell_loop(std::uint32_t begin,
-              std::uint32_t end,
-              double        dt,
-              const double *inverse_mass,
-              double       *u,
-              double       *v,
-              double       *f,
-              double       *dissipation) const;
+    cell_loop(std::uint32_t begin, std::uint32_t end, const Pass &pass) const;
 
     /// eta_lambda, eta_mu per cell from Munjiza's eta and the Kelvin-Voigt
     /// tau.
