@@ -28,7 +28,7 @@ FLOORS = [
         "mesh/*"]),
     ("data: precomputed arrays, the medium, contracts of the parts", [
         "core/material.h", "core/offline_data.h", "core/edge_quadrature.h",
-        "core/constant_strain.h", "core/simd.h", "core/compliance_correction.h", "core/leapfrog_work.h", "core/couplings.h",
+        "core/constant_strain.h", "core/simd.h", "core/pristine_pair.h", "core/compliance_correction.h", "core/leapfrog_work.h", "core/couplings.h",
         "core/node_ties.h", "core/tie_surface.h",
         "energy/*", "core/initial_stress_field.h", "core/point_source.h", "core/ghost_exchange.h",
         "core/boundary_conditions.h", "interfaces/fields.h"]),

@@ -6,6 +6,7 @@
 
 #include <fracas/base/input_error.h>
 #include <fracas/base/parameters.h>
+#include <fracas/core/pristine_pair.h>
 #include <fracas/core/tie_surface.h>
 #include <fracas/interfaces/point_law.h>
 #include <fracas/interfaces/tie_release.h>
@@ -213,7 +214,7 @@ namespace fracas::interfaces
     streamed_bytes() const override
     {
       // Per interface: cells, nodes, normal, length, stiffness; per point as
-      // the shortcut (linear_interface) streams a pristine point: its flag, the
+      // the shortcut (linear_kernel) streams a pristine point: its flag, the
       // initial tractions unless the stress is uniform, the dashpot's last jump
       // (read and written) if it acts. (A point off the shortcut also streams
       // its state and the frame's tractions.)
@@ -519,6 +520,96 @@ namespace fracas::interfaces
       for (unsigned int k = 0; k < 8; ++k)
         *f[k] = g[k];
       return true;
+    }
+
+    /**
+     * The whole-interface shortcut of run_point_loop for one batch
+     * evaluation. For 2 points per edge under a uniform initial stress and
+     * strengths, without the dashpot, it is core::PristinePair:
+     * linear_interface()'s arithmetic, bit for bit, with the two points in
+     * the lanes of one register, and the law's values (arrays, sigma0,
+     * C_II^p, f_s) held by the loop. With accounting it takes only
+     * interfaces whose two points are quiet, after the first evaluation:
+     * their last jumps are all it writes. Any other interface goes to
+     * linear_interface().
+     */
+    template <bool energy>
+    struct LinearKernel
+    {
+      Cohesive           *law     = nullptr;
+      bool                applies = false;
+      core::PristinePair  pair;
+      const double       *stiffness = nullptr, *length = nullptr;
+      const std::uint8_t *pristine = nullptr, *quiet = nullptr;
+      double             *last_jump = nullptr; ///< the ledger's, per point
+
+      [[gnu::always_inline]] inline bool
+      operator()(const std::uint32_t  i,
+                 const std::size_t    b,
+                 const InterfaceJump &jump,
+                 double              *force_minus,
+                 double              *force_plus) const
+      {
+        if (!applies || (energy && !both(quiet, b)))
+          return law->template linear_interface<energy>(
+            i, b, jump, force_minus, force_plus);
+        core::PristinePair::Tractions t;
+        if (!both(pristine, b) ||
+            !pair.tractions(
+              jump.nx, jump.ny, stiffness[b], jump.ja, jump.jb, t))
+          return false;
+        if constexpr (energy)
+          {
+            core::simd::store_xy(core::simd::xy{t.jx[0], t.jy[0]},
+                                 last_jump + 4 * b);
+            core::simd::store_xy(core::simd::xy{t.jx[1], t.jy[1]},
+                                 last_jump + 4 * b + 2);
+          }
+        pair.add_forces(
+          length[i], t, jump.nx, jump.ny, jump.nodes, force_minus, force_plus);
+        return true;
+      }
+
+    private:
+      /// Both points of the batch's b-th interface flagged.
+      static bool
+      both(const std::uint8_t *flags, const std::size_t b)
+      {
+        std::uint16_t pair;
+        std::memcpy(&pair, flags + 2 * b, 2);
+        return pair == 0x0101;
+      }
+    };
+
+    template <bool energy>
+    LinearKernel<energy>
+    linear_kernel()
+    {
+      LinearKernel<energy> kernel;
+      kernel.law     = this;
+      kernel.applies = !dashpot_on && uniform_stress && per_point.size() == 1 &&
+                       points->n_per_interface == 2 &&
+                       (!energy || ledger->evaluated());
+      if (!kernel.applies)
+        return kernel;
+      kernel.stiffness = stiffness.data();
+      kernel.length    = setup.data->interfaces.length.data();
+      kernel.pristine  = pristine.data();
+      if constexpr (energy)
+        {
+          kernel.quiet     = quiet.data();
+          kernel.last_jump = ledger->last_jumps();
+        }
+      core::PristinePair &p = kernel.pair;
+      p.s                   = core::simd::xy{points->s[0], points->s[1]};
+      p.r               = core::simd::xy{1 - points->s[0], 1 - points->s[1]};
+      p.w               = core::simd::xy{points->w[0], points->w[1]};
+      p.sxx             = uniform_sigma0[0];
+      p.syy             = uniform_sigma0[1];
+      p.sxy             = uniform_sigma0[2];
+      p.shear_strength  = per_point.front().shear_strength;
+      p.static_friction = per_point.front().static_friction;
+      return kernel;
     }
 
     /// The frame's last tractions are read by the energy accounts only

@@ -7,7 +7,8 @@ add_executable(laws_test ${CMAKE_CURRENT_LIST_DIR}/laws_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/compliance_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/node_ties_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/intact_strength_test.cc
-  ${CMAKE_CURRENT_LIST_DIR}/elastic_operator_test.cc)
+  ${CMAKE_CURRENT_LIST_DIR}/elastic_operator_test.cc
+  ${CMAKE_CURRENT_LIST_DIR}/pristine_pair_test.cc)
 target_link_libraries(laws_test fracas_plain GTest::gtest GTest::gtest_main)
 target_compile_options(laws_test PRIVATE ${FRACAS_WARNING_FLAGS} -O1)
 gtest_discover_tests(laws_test TEST_PREFIX "laws/")

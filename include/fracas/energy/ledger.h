@@ -197,6 +197,13 @@ namespace fracas::energy
       return {{previous_jump[2 * p], previous_jump[2 * p + 1]}};
     }
 
+    /// Every point's last jump (x, y) [m], for a loop that writes many.
+    double *
+    last_jumps()
+    {
+      return previous_jump.data();
+    }
+
     /// Sets point p's last jump (x, y) [m] (a quiet point's without a
     /// dashpot, or when it leaves the branch).
     void

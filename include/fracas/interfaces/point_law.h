@@ -81,14 +81,14 @@ namespace fracas::interfaces
   }
 
   /// Whether a point law has the whole-interface shortcut
-  /// linear_interface<energy>() (see run_point_loop).
+  /// linear_kernel<energy>() (see run_point_loop).
   template <typename Law, typename = void>
-  struct has_linear_interface : std::false_type
+  struct has_linear_kernel : std::false_type
   {};
   template <typename Law>
-  struct has_linear_interface<
+  struct has_linear_kernel<
     Law,
-    std::void_t<decltype(std::declval<Law &>().template linear_interface<false>(
+    std::void_t<decltype(std::declval<Law &>().template linear_kernel<false>()(
       std::uint32_t(),
       std::size_t(),
       std::declval<const InterfaceJump &>(),
@@ -145,18 +145,21 @@ namespace fracas::interfaces
    * of traction T - T0 to both cells' nodes with the edge's shape functions,
    * and, if @p energy, adds the point function's typed work increments and
    * the leapfrog energy identity's works to @p ledger. A law with the
-   * shortcut law.linear_interface<energy>(i, b, jump, force_minus,
-   * force_plus) may take a whole interface first: where every point of it
+   * shortcut law.linear_kernel<energy>() (a callable, made once per batch
+   * evaluation: the law's values it needs held in the loop's registers)
+   * may take a whole interface first, kernel(i, b, jump, force_minus,
+   * force_plus): where every point of it
    * is on the law's linear branch T = T0 + k [u] (an intact point that
    * sticks), it applies the interface's forces itself, as one spring k [u]
    * integrated with the points (and its point-wise extras: dashpot, energy),
    * and returns true; else false, having changed nothing. Before that, a
    * law with law.tied_interface(i, b, nx, ny) skips an interface that the
    * glue's ties hold intact (true: no force here); at its failure it
-   * releases the ties and returns false, and the points take over. A law
-   * with law.visits_some() may name the interfaces to visit in a step
-   * (law.for_each_visit(), in the batch's order); it must leave out only
-   * interfaces that tied_interface() would skip.
+   * releases the ties and returns false, and the points take over. It is
+   * called only if law.ties_until_failure() (this run). Such a law may
+   * also name the interfaces to visit in a step, with law.visits_some()
+   * and law.for_each_visit() (in the batch's order); it must leave out
+   * only interfaces that tied_interface() would skip.
    */
   template <bool energy, typename Law>
   inline void
@@ -169,11 +172,20 @@ namespace fracas::interfaces
                  Law                       &law,
                  energy::PointLedger       *ledger)
   {
-    const core::Interfaces &in = data.interfaces;
-    const unsigned int      nq = points.n_per_interface;
+    const core::Interfaces     &in     = data.interfaces;
+    const unsigned int          nq     = points.n_per_interface;
+    [[maybe_unused]] const auto linear = [&] {
+      if constexpr (has_linear_kernel<Law>::value)
+        return law.template linear_kernel<energy>();
+      else
+        return 0;
+    }();
     // (Always inlined: with two call sites GCC called it, and the
-    // intrinsic law's couplings ran 1.2 x slower.)
-    const auto visit = [&](const std::uint32_t i) __attribute__((always_inline))
+    // intrinsic law's couplings ran 1.2 x slower. tied: whether the law
+    // ties interfaces in this run, a compile-time tag, so that a law
+    // without ties pays no call per interface.)
+    const auto visit = [&](const std::uint32_t i, const auto tied)
+      __attribute__((always_inline))
     {
       const std::size_t b       = i - batch.begin;
       const std::size_t m       = 6 * std::size_t(in.cell_minus[i]),
@@ -181,7 +193,7 @@ namespace fracas::interfaces
       const std::uint8_t *nodes = &in.nodes[4 * std::size_t(i)];
       const double        nx = in.normal[2 * i], ny = in.normal[2 * i + 1];
       // (A tied interface reads no displacement.)
-      if constexpr (has_tied_interface<Law>::value)
+      if constexpr (decltype(tied)::value)
         if (law.tied_interface(i, b, nx, ny))
           return;
       const double tx = ny, ty = -nx;
@@ -189,9 +201,8 @@ namespace fracas::interfaces
                             u[pl + 2 * nodes[2] + 1] - u[m + 2 * nodes[0] + 1]};
       const double jb[2] = {u[pl + 2 * nodes[3]] - u[m + 2 * nodes[1]],
                             u[pl + 2 * nodes[3] + 1] - u[m + 2 * nodes[1] + 1]};
-      if constexpr (has_linear_interface<Law>::value)
-        if (law.template linear_interface<energy>(
-              i, b, {nodes, nx, ny, ja, jb}, force + m, force + pl))
+      if constexpr (has_linear_kernel<Law>::value)
+        if (linear(i, b, {nodes, nx, ny, ja, jb}, force + m, force + pl))
           return;
       for (unsigned int q = 0; q < nq; ++q)
         {
@@ -226,16 +237,29 @@ namespace fracas::interfaces
           force[pl + 2 * nodes[3] + 1] -= s * fy;
         }
     };
-    if constexpr (has_visits<Law>::value)
-      if (law.visits_some())
-        law.for_each_visit(
-          [&](const std::size_t b) { visit(batch.begin + std::uint32_t(b)); });
-      else
-        for (std::uint32_t i = batch.begin; i < batch.end; ++i)
-          visit(i);
-    else
+    const auto visit_all = [&](const auto tied) {
       for (std::uint32_t i = batch.begin; i < batch.end; ++i)
-        visit(i);
+        visit(i, tied);
+    };
+    constexpr std::true_type tied;
+    if constexpr (has_tied_interface<Law>::value)
+      {
+        if (!law.ties_until_failure())
+          visit_all(std::false_type());
+        else if constexpr (has_visits<Law>::value)
+          {
+            if (law.visits_some())
+              law.for_each_visit([&](const std::size_t b) {
+                visit(batch.begin + std::uint32_t(b), tied);
+              });
+            else
+              visit_all(tied);
+          }
+        else
+          visit_all(tied);
+      }
+    else
+      visit_all(std::false_type());
     frame.started = true;
     if constexpr (energy)
       ledger->finish_evaluation();

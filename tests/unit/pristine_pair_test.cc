@@ -1,0 +1,216 @@
+// The intrinsic cohesive law's linear branch with its two points in the
+// lanes of one register (include/fracas/core/pristine_pair.h), against the
+// per-point loop written out as Cohesive::linear_interface runs it: the
+// same decision and the same force bits, also at the edge of the branch.
+#include <fracas/core/pristine_pair.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+using fracas::core::PristinePair;
+
+namespace
+{
+  /// One interface: its normal, stiffness, length, end jumps, local nodes
+  /// and the forces already on its two cells' nodes.
+  struct Interface
+  {
+    double                nx, ny, k, length;
+    double                ja[2], jb[2];
+    std::uint8_t          nodes[4];
+    std::array<double, 6> minus, plus;
+  };
+
+  /// The 2 km depth model's stress and strengths (C_II^p 29.5 MPa, f_s
+  /// 0.6), 2-point Gauss.
+  PristinePair
+  pair()
+  {
+    PristinePair p;
+    const double s0   = 0.5 - 0.5 / std::sqrt(3.0),
+                 s1   = 0.5 + 0.5 / std::sqrt(3.0);
+    p.s               = fracas::core::simd::xy{s0, s1};
+    p.r               = fracas::core::simd::xy{1 - s0, 1 - s1};
+    p.w               = fracas::core::simd::xy{0.5, 0.5};
+    p.sxx             = -52.2e6;
+    p.syy             = -39.4e6;
+    p.sxy             = 17.9e6;
+    p.shear_strength  = 29.5e6;
+    p.static_friction = 0.6;
+    return p;
+  }
+
+  /// The per-point loop: returns whether every point sticks in compression
+  /// and, if so, adds the forces to the interface's arrays.
+  bool
+  per_point(const PristinePair &c, Interface &in)
+  {
+    const double nx = in.nx, ny = in.ny, tx = ny, ty = -nx;
+    const double txn0 = c.sxx * nx + c.sxy * ny, txn1 = c.sxy * nx + c.syy * ny;
+    const double sigma_n0 = txn0 * nx + txn1 * ny, tau0 = txn0 * ny - txn1 * nx;
+    double       j[2][2], normal[2], shear[2];
+    for (unsigned int q = 0; q < 2; ++q)
+      {
+        const double s = c.s[q];
+        j[q][0]        = (1 - s) * in.ja[0] + s * in.jb[0];
+        j[q][1]        = (1 - s) * in.ja[1] + s * in.jb[1];
+        normal[q]      = sigma_n0 + in.k * (j[q][0] * nx + j[q][1] * ny);
+        shear[q]       = tau0 + in.k * (j[q][0] * tx + j[q][1] * ty);
+        if (!(normal[q] < 0) ||
+            !(std::abs(shear[q]) <=
+              c.shear_strength - c.static_friction * normal[q]))
+          return false;
+      }
+    double *f[8] = {&in.minus[2 * in.nodes[0]],
+                    &in.minus[2 * in.nodes[0] + 1],
+                    &in.minus[2 * in.nodes[1]],
+                    &in.minus[2 * in.nodes[1] + 1],
+                    &in.plus[2 * in.nodes[2]],
+                    &in.plus[2 * in.nodes[2] + 1],
+                    &in.plus[2 * in.nodes[3]],
+                    &in.plus[2 * in.nodes[3] + 1]};
+    double  g[8];
+    for (unsigned int k = 0; k < 8; ++k)
+      g[k] = *f[k];
+    for (unsigned int q = 0; q < 2; ++q)
+      {
+        const double dn = normal[q] - sigma_n0, dt = shear[q] - tau0;
+        const double s = c.s[q], w = c.w[q] * in.length;
+        const double fx = w * (dn * nx + dt * tx), fy = w * (dn * ny + dt * ty);
+        g[0] += (1 - s) * fx;
+        g[1] += (1 - s) * fy;
+        g[2] += s * fx;
+        g[3] += s * fy;
+        g[4] -= (1 - s) * fx;
+        g[5] -= (1 - s) * fy;
+        g[6] -= s * fx;
+        g[7] -= s * fy;
+      }
+    for (unsigned int k = 0; k < 8; ++k)
+      *f[k] = g[k];
+    return true;
+  }
+
+  bool
+  batched(const PristinePair &c, Interface &in)
+  {
+    PristinePair::Tractions t;
+    if (!c.tractions(in.nx, in.ny, in.k, in.ja, in.jb, t))
+      return false;
+    c.add_forces(
+      in.length, t, in.nx, in.ny, in.nodes, in.minus.data(), in.plus.data());
+    return true;
+  }
+
+  /// A random interface with jumps of about @p scale [m] (k = 5e10 Pa/m:
+  /// 1e-4 m is 5 MPa).
+  Interface
+  random_interface(std::mt19937 &random, const double scale)
+  {
+    std::uniform_real_distribution<double> unit(-1, 1), angle(0, 2 * M_PI);
+    Interface                              in;
+    const double                           a = angle(random);
+    in.nx                                    = std::cos(a);
+    in.ny                                    = std::sin(a);
+    in.k                                     = 5e10 * (1 + 0.5 * unit(random));
+    in.length                                = 50 * (1 + 0.5 * unit(random));
+    for (double *j : {in.ja, in.jb})
+      for (unsigned int d = 0; d < 2; ++d)
+        j[d] = scale * unit(random);
+    // Two distinct local nodes per side, in any order.
+    static const std::uint8_t orders[6][2] = {
+      {0, 1}, {1, 0}, {0, 2}, {2, 0}, {1, 2}, {2, 1}};
+    for (unsigned int side = 0; side < 2; ++side)
+      {
+        const auto &o =
+          orders[std::uniform_int_distribution<int>(0, 5)(random)];
+        in.nodes[2 * side]     = o[0];
+        in.nodes[2 * side + 1] = o[1];
+      }
+    for (double &f : in.minus)
+      f = 1e9 * unit(random);
+    for (double &f : in.plus)
+      f = 1e9 * unit(random);
+    return in;
+  }
+
+  /// Compares the two on @p in (each on its own copy); counts the
+  /// decisions.
+  void
+  compare(const PristinePair &c,
+          const Interface    &in,
+          int                &sticks,
+          int                &not_sticks)
+  {
+    Interface  a = in, b = in;
+    const bool expected = per_point(c, a), got = batched(c, b);
+    ASSERT_EQ(got, expected);
+    (expected ? sticks : not_sticks) += 1;
+    EXPECT_EQ(std::memcmp(a.minus.data(), b.minus.data(), sizeof(a.minus)), 0);
+    EXPECT_EQ(std::memcmp(a.plus.data(), b.plus.data(), sizeof(a.plus)), 0);
+  }
+} // namespace
+
+TEST(PristinePair, SameDecisionAndForceBitsAsThePerPointLoop)
+{
+  const PristinePair c = pair();
+  std::mt19937       random(7);
+  int                sticks = 0, not_sticks = 0;
+  for (int n = 0; n < 20000; ++n)
+    compare(c,
+            random_interface(random, n % 2 ? 1e-4 : 5e-3),
+            sticks,
+            not_sticks);
+  // Both branches are exercised.
+  EXPECT_GT(sticks, 5000);
+  EXPECT_GT(not_sticks, 5000);
+}
+
+TEST(PristinePair, SameDecisionAtTheEdgeOfTheBranch)
+{
+  // Jumps scaled by lambda, bisected to the branch's edge (where the
+  // per-point loop's decision changes), then the scales a few ulps on
+  // either side of it.
+  const PristinePair c = pair();
+  std::mt19937       random(11);
+  int                sticks = 0, not_sticks = 0, edges = 0;
+  for (int n = 0; n < 2000; ++n)
+    {
+      const Interface base = random_interface(random, 5e-3);
+      const auto      at   = [&](const double lambda) {
+        Interface in = base;
+        for (double *j : {in.ja, in.jb})
+          for (unsigned int d = 0; d < 2; ++d)
+            j[d] *= lambda;
+        return in;
+      };
+      Interface zero = at(0);
+      if (!per_point(c, zero))
+        continue;
+      double low = 0, high = 1;
+      {
+        Interface one = at(1);
+        if (per_point(c, one))
+          continue;
+      }
+      for (int k = 0; k < 80; ++k)
+        {
+          const double mid                = 0.5 * (low + high);
+          Interface    in                 = at(mid);
+          (per_point(c, in) ? low : high) = mid;
+        }
+      ++edges;
+      double lambda = low;
+      for (int k = 0; k < 4; ++k)
+        lambda = std::nextafter(lambda, 0.0);
+      for (int k = 0; k < 9; ++k, lambda = std::nextafter(lambda, 2.0))
+        compare(c, at(lambda), sticks, not_sticks);
+    }
+  EXPECT_GT(edges, 500);
+  EXPECT_GT(sticks, 500);
+  EXPECT_GT(not_sticks, 500);
+}
