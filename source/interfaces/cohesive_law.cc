@@ -525,7 +525,8 @@ namespace fracas::interfaces
     /**
      * The whole-interface shortcut of run_point_loop for one batch
      * evaluation. For 2 points per edge under a uniform initial stress and
-     * strengths, without the dashpot, it is core::PristinePair:
+     * strengths (and without accounting if the dashpot acts), it is
+     * core::PristinePair:
      * linear_interface()'s arithmetic, bit for bit, with the two points in
      * the lanes of one register, and the law's values (arrays, sigma0,
      * C_II^p, f_s) held by the loop. With accounting it takes only
@@ -542,6 +543,11 @@ namespace fracas::interfaces
       const double       *stiffness = nullptr, *length = nullptr;
       const std::uint8_t *pristine = nullptr, *quiet = nullptr;
       double             *last_jump = nullptr; ///< the ledger's, per point
+      // The dashpot (without accounting): Z_n, Z_t, 1 / dt (0 at the first
+      // evaluation), per point its last (opening, slip).
+      bool    dashpot      = false;
+      double  impedance[2] = {0, 0}, inverse_dt = 0;
+      double *last_dashpot_jump = nullptr;
 
       [[gnu::always_inline]] inline bool
       operator()(const std::uint32_t  i,
@@ -558,6 +564,11 @@ namespace fracas::interfaces
             !pair.tractions(
               jump.nx, jump.ny, stiffness[b], jump.ja, jump.jb, t))
           return false;
+        if (dashpot)
+          core::PristinePair::add_dashpot(impedance,
+                                          inverse_dt,
+                                          last_dashpot_jump + 4 * b,
+                                          t);
         if constexpr (energy)
           {
             core::simd::store_xy(core::simd::xy{t.jx[0], t.jy[0]},
@@ -587,8 +598,8 @@ namespace fracas::interfaces
     {
       LinearKernel<energy> kernel;
       kernel.law     = this;
-      kernel.applies = !dashpot_on && uniform_stress && per_point.size() == 1 &&
-                       points->n_per_interface == 2 &&
+      kernel.applies = (!dashpot_on || !energy) && uniform_stress &&
+                       per_point.size() == 1 && points->n_per_interface == 2 &&
                        (!energy || ledger->evaluated());
       if (!kernel.applies)
         return kernel;
@@ -599,6 +610,14 @@ namespace fracas::interfaces
         {
           kernel.quiet     = quiet.data();
           kernel.last_jump = ledger->last_jumps();
+        }
+      if (dashpot_on)
+        {
+          kernel.dashpot           = true;
+          kernel.impedance[0]      = dashpot[0];
+          kernel.impedance[1]      = dashpot[1];
+          kernel.inverse_dt        = frame.started ? 1.0 / time_step : 0.0;
+          kernel.last_dashpot_jump = dashpot_jump.data();
         }
       core::PristinePair &p = kernel.pair;
       p.s                   = core::simd::xy{points->s[0], points->s[1]};

@@ -1,7 +1,8 @@
 // The intrinsic cohesive law's linear branch with its two points in the
 // lanes of one register (include/fracas/core/pristine_pair.h), against the
 // per-point loop written out as Cohesive::linear_interface runs it: the
-// same decision and the same force bits, also at the edge of the branch.
+// same decision and the same force bits, also at the edge of the branch
+// and with the interface dashpot.
 #include <fracas/core/pristine_pair.h>
 
 #include <gtest/gtest.h>
@@ -23,6 +24,16 @@ namespace
     double                ja[2], jb[2];
     std::uint8_t          nodes[4];
     std::array<double, 6> minus, plus;
+    std::array<double, 4> last; ///< the dashpot's last jumps
+  };
+
+  /// The interface dashpot, if the comparison uses it: Z_n, Z_t [Pa s/m]
+  /// and 1 / dt [1/s].
+  struct Dashpot
+  {
+    bool   on           = false;
+    double impedance[2] = {2.4e7, 1.4e7};
+    double inverse_dt   = 1e4;
   };
 
   /// The 2 km depth model's stress and strengths (C_II^p 29.5 MPa, f_s
@@ -47,7 +58,7 @@ namespace
   /// The per-point loop: returns whether every point sticks in compression
   /// and, if so, adds the forces to the interface's arrays.
   bool
-  per_point(const PristinePair &c, Interface &in)
+  per_point(const PristinePair &c, Interface &in, const Dashpot &dashpot)
   {
     const double nx = in.nx, ny = in.ny, tx = ny, ty = -nx;
     const double txn0 = c.sxx * nx + c.sxy * ny, txn1 = c.sxy * nx + c.syy * ny;
@@ -78,6 +89,20 @@ namespace
       g[k] = *f[k];
     for (unsigned int q = 0; q < 2; ++q)
       {
+        if (dashpot.on)
+          {
+            // Cohesive::add_dashpot with 1 - D = 1.
+            const double opening   = j[q][0] * nx + j[q][1] * ny,
+                         slip      = j[q][0] * tx + j[q][1] * ty;
+            const double d_opening = opening - in.last[2 * q],
+                         d_slip    = slip - in.last[2 * q + 1];
+            in.last[2 * q]         = opening;
+            in.last[2 * q + 1]     = slip;
+            normal[q] +=
+              1.0 * dashpot.impedance[0] * d_opening * dashpot.inverse_dt;
+            shear[q] +=
+              1.0 * dashpot.impedance[1] * d_slip * dashpot.inverse_dt;
+          }
         const double dn = normal[q] - sigma_n0, dt = shear[q] - tau0;
         const double s = c.s[q], w = c.w[q] * in.length;
         const double fx = w * (dn * nx + dt * tx), fy = w * (dn * ny + dt * ty);
@@ -94,13 +119,17 @@ namespace
       *f[k] = g[k];
     return true;
   }
-
   bool
-  batched(const PristinePair &c, Interface &in)
+  batched(const PristinePair &c, Interface &in, const Dashpot &dashpot)
   {
     PristinePair::Tractions t;
     if (!c.tractions(in.nx, in.ny, in.k, in.ja, in.jb, t))
       return false;
+    if (dashpot.on)
+      PristinePair::add_dashpot(dashpot.impedance,
+                                dashpot.inverse_dt,
+                                in.last.data(),
+                                t);
     c.add_forces(
       in.length, t, in.nx, in.ny, in.nodes, in.minus.data(), in.plus.data());
     return true;
@@ -135,6 +164,8 @@ namespace
       f = 1e9 * unit(random);
     for (double &f : in.plus)
       f = 1e9 * unit(random);
+    for (double &j : in.last)
+      j = scale * unit(random);
     return in;
   }
 
@@ -144,14 +175,17 @@ namespace
   compare(const PristinePair &c,
           const Interface    &in,
           int                &sticks,
-          int                &not_sticks)
+          int                &not_sticks,
+          const Dashpot      &dashpot = Dashpot())
   {
     Interface  a = in, b = in;
-    const bool expected = per_point(c, a), got = batched(c, b);
+    const bool expected = per_point(c, a, dashpot),
+               got      = batched(c, b, dashpot);
     ASSERT_EQ(got, expected);
     (expected ? sticks : not_sticks) += 1;
     EXPECT_EQ(std::memcmp(a.minus.data(), b.minus.data(), sizeof(a.minus)), 0);
     EXPECT_EQ(std::memcmp(a.plus.data(), b.plus.data(), sizeof(a.plus)), 0);
+    EXPECT_EQ(std::memcmp(a.last.data(), b.last.data(), sizeof(a.last)), 0);
   }
 } // namespace
 
@@ -189,19 +223,19 @@ TEST(PristinePair, SameDecisionAtTheEdgeOfTheBranch)
         return in;
       };
       Interface zero = at(0);
-      if (!per_point(c, zero))
+      if (!per_point(c, zero, Dashpot()))
         continue;
       double low = 0, high = 1;
       {
         Interface one = at(1);
-        if (per_point(c, one))
+        if (per_point(c, one, Dashpot()))
           continue;
       }
       for (int k = 0; k < 80; ++k)
         {
-          const double mid                = 0.5 * (low + high);
-          Interface    in                 = at(mid);
-          (per_point(c, in) ? low : high) = mid;
+          const double mid                           = 0.5 * (low + high);
+          Interface    in                            = at(mid);
+          (per_point(c, in, Dashpot()) ? low : high) = mid;
         }
       ++edges;
       double lambda = low;
@@ -213,4 +247,23 @@ TEST(PristinePair, SameDecisionAtTheEdgeOfTheBranch)
   EXPECT_GT(edges, 500);
   EXPECT_GT(sticks, 500);
   EXPECT_GT(not_sticks, 500);
+}
+
+TEST(PristinePair, SameBitsWithTheDashpot)
+{
+  // The dashpot's traction (from the change of the jump since its last
+  // one) in the forces, and the last jumps it leaves.
+  const PristinePair c = pair();
+  Dashpot            dashpot;
+  dashpot.on = true;
+  std::mt19937 random(13);
+  int          sticks = 0, not_sticks = 0;
+  for (int n = 0; n < 20000; ++n)
+    compare(c,
+            random_interface(random, n % 2 ? 1e-4 : 5e-3),
+            sticks,
+            not_sticks,
+            dashpot);
+  EXPECT_GT(sticks, 5000);
+  EXPECT_GT(not_sticks, 5000);
 }

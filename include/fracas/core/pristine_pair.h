@@ -12,8 +12,9 @@ namespace fracas::core
    * two points, the points in the two lanes of one register: the elastic
    * tractions T = T0 + k [u] from the stress-free state, whether both
    * points are in compression and stick (|tau| <= C_II^p - f_s sigma_n),
-   * and the forces of T - T0 on the edge's nodes. Under a uniform initial
-   * stress sigma0 and strengths. The operations are the per-point loop's
+   * the interface dashpot's traction if there is one, and the forces of
+   * T - T0 on the edge's nodes. Under a uniform initial stress sigma0 and
+   * strengths. The operations are the per-point loop's
    * (interfaces::Cohesive::linear_interface) in its order, so the results
    * are bit for bit its results (x86-64-v2 has no fused multiply-add).
    */
@@ -29,7 +30,8 @@ namespace fracas::core
     struct Tractions
     {
       simd::xy jx, jy;         ///< the jump in x, y [m]
-      simd::xy normal, shear;  ///< T0 + k [u] [Pa]
+      simd::xy opening, slip;  ///< the jump in the edge frame [m]
+      simd::xy normal, shear;  ///< T0 + k [u] (+ the dashpot's) [Pa]
       double   sigma_n0, tau0; ///< T0 [Pa]
     };
 
@@ -54,14 +56,40 @@ namespace fracas::core
       t.tau0     = t0x * ny - t0y * nx;
       t.jx       = r * ja[0] + s * jb[0];
       t.jy       = r * ja[1] + s * jb[1];
-      t.normal   = t.sigma_n0 + k * (t.jx * nx + t.jy * ny);
-      t.shear    = t.tau0 + k * (t.jx * tx + t.jy * ty);
+      t.opening  = t.jx * nx + t.jy * ny;
+      t.slip     = t.jx * tx + t.jy * ty;
+      t.normal   = t.sigma_n0 + k * t.opening;
+      t.shear    = t.tau0 + k * t.slip;
       // (|shear| <= limit as two comparisons: the same for every number,
       // and false for a NaN, as std::abs(shear) <= limit.)
       const simd::xy limit = shear_strength - static_friction * t.normal;
       const auto     sticks =
         (t.normal < 0) & (t.shear <= limit) & (-t.shear <= limit);
       return sticks[0] & sticks[1];
+    }
+
+    /**
+     * The interface dashpot on an intact interface: adds Z (jump - last
+     * jump) / dt to the tractions (Z = @p impedance, normal and shear
+     * [Pa s/m]; @p inverse_dt [1/s], 0 at the first evaluation), and
+     * replaces the points' last jumps @p last (opening, slip per point
+     * [m]) by the present ones, as the per-point dashpot does.
+     */
+    static void
+    add_dashpot(const double impedance[2],
+                const double inverse_dt,
+                double      *last,
+                Tractions   &t)
+    {
+      const simd::xy first  = simd::load_xy(last),
+                     second = simd::load_xy(last + 2);
+      simd::store_xy(simd::xy{t.opening[0], t.slip[0]}, last);
+      simd::store_xy(simd::xy{t.opening[1], t.slip[1]}, last + 2);
+      const simd::xy d_opening = t.opening - simd::xy{first[0], second[0]},
+                     d_slip    = t.slip - simd::xy{first[1], second[1]};
+      // (The per-point product's intact factor 1 - D = 1 leaves Z.)
+      t.normal += impedance[0] * d_opening * inverse_dt;
+      t.shear += impedance[1] * d_slip * inverse_dt;
     }
 
     /**
