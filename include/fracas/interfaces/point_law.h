@@ -145,17 +145,17 @@ namespace fracas::interfaces
    * of traction T - T0 to both cells' nodes with the edge's shape functions,
    * and, if @p energy, adds the point function's typed work increments and
    * the leapfrog energy identity's works to @p ledger. A law with the
-   * shortcut law.linear_kernel<energy>() (a callable, made once per batch
-   * evaluation: the law's values it needs held in the loop's registers)
-   * may take a whole interface first, kernel(i, b, jump, force_minus,
-   * force_plus): where every point of it
-   * is on the law's linear branch T = T0 + k [u] (an intact point that
-   * sticks), it applies the interface's forces itself, as one spring k [u]
-   * integrated with the points (and its point-wise extras: dashpot, energy),
-   * and returns true; else false, having changed nothing. Before that, a
-   * law with law.tied_interface(i, b, nx, ny) skips an interface that the
-   * glue's ties hold intact (true: no force here); at its failure it
-   * releases the ties and returns false, and the points take over. It is
+   * shortcut law.linear_kernel<energy>() (a callable made once per batch
+   * evaluation, so that the loop holds the law's values it needs) may take
+   * a whole interface first, kernel(i, b, jump, force_minus, force_plus):
+   * where every point of it is on the law's linear branch T = T0 + k [u]
+   * (an intact point that sticks), it applies the interface's forces
+   * itself, as one spring k [u] integrated with the points (and its
+   * point-wise extras: dashpot, energy), and returns true; else false,
+   * having changed nothing. Before that, a law with
+   * law.tied_interface(i, b, nx, ny) skips an interface that the glue's
+   * ties hold intact (true: no force here); at its failure it releases
+   * the ties and returns false, and the points take over. It is
    * called only if law.ties_until_failure() (this run). Such a law may
    * also name the interfaces to visit in a step, with law.visits_some()
    * and law.for_each_visit() (in the batch's order); it must leave out
