@@ -119,6 +119,8 @@ namespace
       *f[k] = g[k];
     return true;
   }
+
+  /// The kernel: tractions(), add_dashpot() if on, add_forces().
   bool
   batched(const PristinePair &c, Interface &in, const Dashpot &dashpot)
   {
@@ -187,21 +189,29 @@ namespace
     EXPECT_EQ(std::memcmp(a.plus.data(), b.plus.data(), sizeof(a.plus)), 0);
     EXPECT_EQ(std::memcmp(a.last.data(), b.last.data(), sizeof(a.last)), 0);
   }
+
+  /// 20000 random interfaces, half with jumps of 0.1 mm, half of 5 mm;
+  /// both decisions must occur more than 5000 times.
+  void
+  compare_random(const unsigned int seed, const Dashpot &dashpot)
+  {
+    const PristinePair c = pair();
+    std::mt19937       random(seed);
+    int                sticks = 0, not_sticks = 0;
+    for (int n = 0; n < 20000; ++n)
+      compare(c,
+              random_interface(random, n % 2 ? 1e-4 : 5e-3),
+              sticks,
+              not_sticks,
+              dashpot);
+    EXPECT_GT(sticks, 5000);
+    EXPECT_GT(not_sticks, 5000);
+  }
 } // namespace
 
 TEST(PristinePair, SameDecisionAndForceBitsAsThePerPointLoop)
 {
-  const PristinePair c = pair();
-  std::mt19937       random(7);
-  int                sticks = 0, not_sticks = 0;
-  for (int n = 0; n < 20000; ++n)
-    compare(c,
-            random_interface(random, n % 2 ? 1e-4 : 5e-3),
-            sticks,
-            not_sticks);
-  // Both branches are exercised.
-  EXPECT_GT(sticks, 5000);
-  EXPECT_GT(not_sticks, 5000);
+  compare_random(7, Dashpot());
 }
 
 TEST(PristinePair, SameDecisionAtTheEdgeOfTheBranch)
@@ -253,17 +263,7 @@ TEST(PristinePair, SameBitsWithTheDashpot)
 {
   // The dashpot's traction (from the change of the jump since its last
   // one) in the forces, and the last jumps it leaves.
-  const PristinePair c = pair();
-  Dashpot            dashpot;
+  Dashpot dashpot;
   dashpot.on = true;
-  std::mt19937 random(13);
-  int          sticks = 0, not_sticks = 0;
-  for (int n = 0; n < 20000; ++n)
-    compare(c,
-            random_interface(random, n % 2 ? 1e-4 : 5e-3),
-            sticks,
-            not_sticks,
-            dashpot);
-  EXPECT_GT(sticks, 5000);
-  EXPECT_GT(not_sticks, 5000);
+  compare_random(13, dashpot);
 }
