@@ -525,14 +525,13 @@ namespace fracas::interfaces
     /**
      * The whole-interface shortcut of run_point_loop for one batch
      * evaluation. For 2 points per edge under a uniform initial stress and
-     * strengths (and without accounting if the dashpot acts), it is
-     * core::PristinePair:
-     * linear_interface()'s arithmetic, bit for bit, with the two points in
-     * the lanes of one register, and the law's values (arrays, sigma0,
-     * C_II^p, f_s) held by the loop. With accounting it takes only
+     * strengths, it is core::PristinePair: linear_interface()'s
+     * arithmetic, bit for bit, with the two points in the lanes of one
+     * register, and the law's values (arrays, sigma0, C_II^p, f_s, the
+     * dashpot's) held by the loop. With accounting it takes only
      * interfaces whose two points are quiet, after the first evaluation:
-     * their last jumps are all it writes. Any other interface goes to
-     * linear_interface().
+     * it writes their last jumps, or with the dashpot its work and last
+     * tractions. Any other interface goes to linear_interface().
      */
     template <bool energy>
     struct LinearKernel
@@ -548,6 +547,9 @@ namespace fracas::interfaces
       bool    dashpot      = false;
       double  impedance[2] = {0, 0}, inverse_dt = 0;
       double *last_dashpot_jump = nullptr;
+      // With accounting, the ledger's dashpot work and last dashpot
+      // tractions per point.
+      double *dashpot_work = nullptr, *last_dashpot_traction = nullptr;
 
       [[gnu::always_inline]] inline bool
       operator()(const std::uint32_t  i,
@@ -565,11 +567,14 @@ namespace fracas::interfaces
               jump.nx, jump.ny, stiffness[b], jump.ja, jump.jb, t))
           return false;
         if (dashpot)
-          core::PristinePair::add_dashpot(impedance,
-                                          inverse_dt,
-                                          last_dashpot_jump + 4 * b,
-                                          t);
-        if constexpr (energy)
+          {
+            const auto step = core::PristinePair::add_dashpot(
+              impedance, inverse_dt, last_dashpot_jump + 4 * b, t);
+            if constexpr (energy)
+              core::PristinePair::account_dashpot(
+                step, dashpot_work + 2 * b, last_dashpot_traction + 4 * b);
+          }
+        else if constexpr (energy)
           {
             core::simd::store_xy(core::simd::xy{t.jx[0], t.jy[0]},
                                  last_jump + 4 * b);
@@ -598,8 +603,8 @@ namespace fracas::interfaces
     {
       LinearKernel<energy> kernel;
       kernel.law     = this;
-      kernel.applies = (!dashpot_on || !energy) && uniform_stress &&
-                       per_point.size() == 1 && points->n_per_interface == 2 &&
+      kernel.applies = uniform_stress && per_point.size() == 1 &&
+                       points->n_per_interface == 2 &&
                        (!energy || ledger->evaluated());
       if (!kernel.applies)
         return kernel;
@@ -618,6 +623,11 @@ namespace fracas::interfaces
           kernel.impedance[1]      = dashpot[1];
           kernel.inverse_dt        = frame.started ? 1.0 / time_step : 0.0;
           kernel.last_dashpot_jump = dashpot_jump.data();
+          if constexpr (energy)
+            {
+              kernel.dashpot_work          = ledger->dashpot_work();
+              kernel.last_dashpot_traction = ledger->last_dashpot_tractions();
+            }
         }
       core::PristinePair &p = kernel.pair;
       p.s                   = core::simd::xy{points->s[0], points->s[1]};

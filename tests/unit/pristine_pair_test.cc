@@ -24,7 +24,9 @@ namespace
     double                ja[2], jb[2];
     std::uint8_t          nodes[4];
     std::array<double, 6> minus, plus;
-    std::array<double, 4> last; ///< the dashpot's last jumps
+    std::array<double, 4> last;          ///< the dashpot's last jumps
+    std::array<double, 2> work;          ///< the dashpot's work per point
+    std::array<double, 4> last_traction; ///< its last tractions
   };
 
   /// The interface dashpot, if the comparison uses it: Z_n, Z_t [Pa s/m]
@@ -98,10 +100,18 @@ namespace
                          d_slip    = slip - in.last[2 * q + 1];
             in.last[2 * q]         = opening;
             in.last[2 * q + 1]     = slip;
-            normal[q] +=
+            const double tn =
               1.0 * dashpot.impedance[0] * d_opening * dashpot.inverse_dt;
-            shear[q] +=
+            const double ts =
               1.0 * dashpot.impedance[1] * d_slip * dashpot.inverse_dt;
+            normal[q] += tn;
+            shear[q] += ts;
+            // PointLedger::account_quiet_dashpot.
+            double *D = &in.last_traction[2 * q];
+            in.work[q] +=
+              0.5 * ((D[0] + tn) * d_opening + (D[1] + ts) * d_slip);
+            D[0] = tn;
+            D[1] = ts;
           }
         const double dn = normal[q] - sigma_n0, dt = shear[q] - tau0;
         const double s = c.s[q], w = c.w[q] * in.length;
@@ -128,10 +138,11 @@ namespace
     if (!c.tractions(in.nx, in.ny, in.k, in.ja, in.jb, t))
       return false;
     if (dashpot.on)
-      PristinePair::add_dashpot(dashpot.impedance,
-                                dashpot.inverse_dt,
-                                in.last.data(),
-                                t);
+      PristinePair::account_dashpot(
+        PristinePair::add_dashpot(
+          dashpot.impedance, dashpot.inverse_dt, in.last.data(), t),
+        in.work.data(),
+        in.last_traction.data());
     c.add_forces(
       in.length, t, in.nx, in.ny, in.nodes, in.minus.data(), in.plus.data());
     return true;
@@ -168,6 +179,10 @@ namespace
       f = 1e9 * unit(random);
     for (double &j : in.last)
       j = scale * unit(random);
+    for (double &w : in.work)
+      w = 1e3 * unit(random);
+    for (double &t : in.last_traction)
+      t = 1e6 * unit(random);
     return in;
   }
 
@@ -188,6 +203,11 @@ namespace
     EXPECT_EQ(std::memcmp(a.minus.data(), b.minus.data(), sizeof(a.minus)), 0);
     EXPECT_EQ(std::memcmp(a.plus.data(), b.plus.data(), sizeof(a.plus)), 0);
     EXPECT_EQ(std::memcmp(a.last.data(), b.last.data(), sizeof(a.last)), 0);
+    EXPECT_EQ(std::memcmp(a.work.data(), b.work.data(), sizeof(a.work)), 0);
+    EXPECT_EQ(std::memcmp(a.last_traction.data(),
+                          b.last_traction.data(),
+                          sizeof(a.last_traction)),
+              0);
   }
 
   /// 20000 random interfaces, half with jumps of 0.1 mm, half of 5 mm;
@@ -262,7 +282,8 @@ TEST(PristinePair, SameDecisionAtTheEdgeOfTheBranch)
 TEST(PristinePair, SameBitsWithTheDashpot)
 {
   // The dashpot's traction (from the change of the jump since its last
-  // one) in the forces, and the last jumps it leaves.
+  // one) in the forces, the last jumps it leaves, and its quiet account
+  // (work and last tractions).
   Dashpot dashpot;
   dashpot.on = true;
   compare_random(13, dashpot);

@@ -75,7 +75,15 @@ namespace fracas::core
      * replaces the points' last jumps @p last (opening, slip per point
      * [m]) by the present ones, as the per-point dashpot does.
      */
-    static void
+    /// The dashpot's traction change and the jump's change since the last
+    /// evaluation (lanes: the points), in the edge frame.
+    struct DashpotStep
+    {
+      simd::xy normal, shear;     ///< Z d[u] / dt [Pa]
+      simd::xy d_opening, d_slip; ///< d[u] [m]
+    };
+
+    static DashpotStep
     add_dashpot(const double impedance[2],
                 const double inverse_dt,
                 double      *last,
@@ -88,8 +96,35 @@ namespace fracas::core
       const simd::xy d_opening = t.opening - simd::xy{first[0], second[0]},
                      d_slip    = t.slip - simd::xy{first[1], second[1]};
       // (The per-point product's intact factor 1 - D = 1 leaves Z.)
-      t.normal += impedance[0] * d_opening * inverse_dt;
-      t.shear += impedance[1] * d_slip * inverse_dt;
+      const DashpotStep step = {impedance[0] * d_opening * inverse_dt,
+                                impedance[1] * d_slip * inverse_dt,
+                                d_opening,
+                                d_slip};
+      t.normal += step.normal;
+      t.shear += step.shear;
+      return step;
+    }
+
+    /**
+     * A quiet point's dashpot account over the step, as
+     * energy::PointLedger::account_quiet_dashpot: the trapezoid of the last
+     * and present dashpot tractions on the jump's change added to the
+     * points' works @p work, and the present tractions kept in @p last
+     * (normal, shear per point).
+     */
+    static void
+    account_dashpot(const DashpotStep &step, double *work, double *last)
+    {
+      const simd::xy first         = simd::load_xy(last),
+                     second        = simd::load_xy(last + 2);
+      const simd::xy normal_before = {first[0], second[0]},
+                     shear_before  = {first[1], second[1]};
+      const simd::xy increment =
+        0.5 * ((normal_before + step.normal) * step.d_opening +
+               (shear_before + step.shear) * step.d_slip);
+      simd::store_xy(simd::load_xy(work) + increment, work);
+      simd::store_xy(simd::xy{step.normal[0], step.shear[0]}, last);
+      simd::store_xy(simd::xy{step.normal[1], step.shear[1]}, last + 2);
     }
 
     /**

@@ -197,6 +197,20 @@ namespace fracas::energy
       return {{previous_jump[2 * p], previous_jump[2 * p + 1]}};
     }
 
+    /// The dashpot's work per point and its last traction (normal, shear)
+    /// per point, for a loop that accounts many quiet points as
+    /// account_quiet_dashpot() does (nullptr without a dashpot).
+    double *
+    dashpot_work()
+    {
+      return per_point[unsigned(Term::dashpot)].data();
+    }
+    double *
+    last_dashpot_tractions()
+    {
+      return previous_dashpot.empty() ? nullptr : previous_dashpot.data();
+    }
+
     /// Every point's last jump (x, y) [m], for a loop that writes many.
     double *
     last_jumps()
