@@ -542,7 +542,7 @@ namespace fracas::interfaces
       const double       *stiffness = nullptr, *length = nullptr;
       const std::uint8_t *pristine = nullptr, *quiet = nullptr;
       double             *last_jump = nullptr; ///< the ledger's, per point
-      // The dashpot (without accounting): Z_n, Z_t, 1 / dt (0 at the first
+      // The interface dashpot: Z_n, Z_t, 1 / dt (0 at the first
       // evaluation), per point its last (opening, slip).
       bool    dashpot      = false;
       double  impedance[2] = {0, 0}, inverse_dt = 0;
@@ -597,6 +597,7 @@ namespace fracas::interfaces
       }
     };
 
+    /// The shortcut of run_point_loop for this batch evaluation.
     template <bool energy>
     LinearKernel<energy>
     linear_kernel()
