@@ -68,13 +68,6 @@ namespace fracas::core
       return sticks[0] & sticks[1];
     }
 
-    /**
-     * The interface dashpot on an intact interface: adds Z (jump - last
-     * jump) / dt to the tractions (Z = @p impedance, normal and shear
-     * [Pa s/m]; @p inverse_dt [1/s], 0 at the first evaluation), and
-     * replaces the points' last jumps @p last (opening, slip per point
-     * [m]) by the present ones, as the per-point dashpot does.
-     */
     /// The dashpot's traction change and the jump's change since the last
     /// evaluation (lanes: the points), in the edge frame.
     struct DashpotStep
@@ -83,6 +76,14 @@ namespace fracas::core
       simd::xy d_opening, d_slip; ///< d[u] [m]
     };
 
+    /**
+     * The interface dashpot on an intact interface: adds Z (jump - last
+     * jump) / dt to the tractions (Z = @p impedance, normal and shear
+     * [Pa s/m]; @p inverse_dt [1/s], 0 at the first evaluation), and
+     * replaces the points' last jumps @p last (opening, slip per point
+     * [m]) by the present ones, as the per-point dashpot does. Returns the
+     * step, for the accounts (account_dashpot()).
+     */
     static DashpotStep
     add_dashpot(const double impedance[2],
                 const double inverse_dt,
