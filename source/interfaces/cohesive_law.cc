@@ -634,9 +634,7 @@ namespace fracas::interfaces
       p.s                   = core::simd::xy{points->s[0], points->s[1]};
       p.r               = core::simd::xy{1 - points->s[0], 1 - points->s[1]};
       p.w               = core::simd::xy{points->w[0], points->w[1]};
-      p.sxx             = uniform_sigma0[0];
-      p.syy             = uniform_sigma0[1];
-      p.sxy             = uniform_sigma0[2];
+      p.sigma0          = uniform_sigma0;
       p.shear_strength  = per_point.front().shear_strength;
       p.static_friction = per_point.front().static_friction;
       return kernel;

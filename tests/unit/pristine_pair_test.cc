@@ -49,9 +49,7 @@ namespace
     p.s               = fracas::core::simd::xy{s0, s1};
     p.r               = fracas::core::simd::xy{1 - s0, 1 - s1};
     p.w               = fracas::core::simd::xy{0.5, 0.5};
-    p.sxx             = -52.2e6;
-    p.syy             = -39.4e6;
-    p.sxy             = 17.9e6;
+    p.sigma0          = {{-52.2e6, -39.4e6, 17.9e6}};
     p.shear_strength  = 29.5e6;
     p.static_friction = 0.6;
     return p;
@@ -63,7 +61,8 @@ namespace
   per_point(const PristinePair &c, Interface &in, const Dashpot &dashpot)
   {
     const double nx = in.nx, ny = in.ny, tx = ny, ty = -nx;
-    const double txn0 = c.sxx * nx + c.sxy * ny, txn1 = c.sxy * nx + c.syy * ny;
+    const auto  &s0   = c.sigma0;
+    const double txn0 = s0[0] * nx + s0[2] * ny, txn1 = s0[2] * nx + s0[1] * ny;
     const double sigma_n0 = txn0 * nx + txn1 * ny, tau0 = txn0 * ny - txn1 * nx;
     double       j[2][2], normal[2], shear[2];
     for (unsigned int q = 0; q < 2; ++q)

@@ -1,6 +1,7 @@
 #ifndef fracas_core_pristine_pair_h
 #define fracas_core_pristine_pair_h
 
+#include <fracas/core/initial_stress_field.h>
 #include <fracas/core/simd.h>
 
 #include <cstdint>
@@ -20,10 +21,10 @@ namespace fracas::core
    */
   struct PristinePair
   {
-    simd::xy s, r, w;                   ///< per point: s, 1 - s, w_q [-]
-    double   sxx = 0, syy = 0, sxy = 0; ///< sigma0 [Pa]
-    double   shear_strength  = 0;       ///< C_II^p [Pa]
-    double   static_friction = 0;       ///< f_s [-]
+    simd::xy                   s, r, w; ///< per point: s, 1 - s, w_q [-]
+    InitialStressField::Tensor sigma0 = {{0, 0, 0}}; ///< xx, yy, xy [Pa]
+    double                     shear_strength  = 0;  ///< C_II^p [Pa]
+    double                     static_friction = 0;  ///< f_s [-]
 
     /// The elastic tractions at both points (lanes) in the edge frame,
     /// the jumps they come from, and the initial tractions.
@@ -51,15 +52,15 @@ namespace fracas::core
     {
       const double tx = ny, ty = -nx;
       // sigma0 . n in the edge frame.
-      const double t0x = sxx * nx + sxy * ny, t0y = sxy * nx + syy * ny;
-      t.sigma_n0 = t0x * nx + t0y * ny;
-      t.tau0     = t0x * ny - t0y * nx;
-      t.jx       = r * ja[0] + s * jb[0];
-      t.jy       = r * ja[1] + s * jb[1];
-      t.opening  = t.jx * nx + t.jy * ny;
-      t.slip     = t.jx * tx + t.jy * ty;
-      t.normal   = t.sigma_n0 + k * t.opening;
-      t.shear    = t.tau0 + k * t.slip;
+      const auto t0 = InitialStressField::traction(sigma0, nx, ny);
+      t.sigma_n0    = t0[0] * nx + t0[1] * ny;
+      t.tau0        = t0[0] * ny - t0[1] * nx;
+      t.jx          = r * ja[0] + s * jb[0];
+      t.jy          = r * ja[1] + s * jb[1];
+      t.opening     = t.jx * nx + t.jy * ny;
+      t.slip        = t.jx * tx + t.jy * ty;
+      t.normal      = t.sigma_n0 + k * t.opening;
+      t.shear       = t.tau0 + k * t.slip;
       // (|shear| <= limit as two comparisons: the same for every number,
       // and false for a NaN, as std::abs(shear) <= limit.)
       const simd::xy limit = shear_strength - static_friction * t.normal;
